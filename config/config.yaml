@@ -1,0 +1,67 @@
+# msgutil default configuration: the paper's Experiments section plus the
+# interpretations of DESIGN.md section 1. Every key is documented in
+# config/README.md and validated against workflow/schemas/config.schema.yaml.
+
+field:
+  raster: null              # null = the synthetic lake scene made by rule `scene`
+  band_nm: 400
+  band_index: null
+  band_tolerance_nm: 15
+  clip_percentiles: [0.5, 99.5]
+  grid_cells: 25            # G x G locations (paper: 25 x 25)
+  footprint: 5              # k x k pixels per measurement (paper: 5 x 5)
+  window: null
+  extent_m: [80, 60]        # paper's lake, used when the raster is not georeferenced
+
+scene:
+  seed: 2024
+  width_px: 200
+  height_px: 150
+  extent_m: [80, 60]
+  wavelengths_nm: [380, 400, 450, 500, 550, 600, 650, 700, 800]
+  patch_scales_m: [10, 20, 30]
+
+sensor:
+  noise_sd: 0.05            # paper: zero-mean Gaussian noise, sd 0.05
+
+gp:
+  source: fit               # maximum marginal likelihood on a pilot survey
+  length_scale_m: 10.0      # initial guess for the fit
+  signal_var: 0.05
+  mean: 0.3
+  pilot_cells: 20
+  length_scale_bounds_m: [0.5, 200.0]
+
+mission:
+  n_robots: 4               # paper: N = 4
+  budget: 10                # paper: B_T = 10 (40 steps in total)
+  spread_alpha: 0.2         # paper: alpha = 0.2
+  objective_c: 1.0e-6
+  tie_rtol: 1.0e-9
+
+network:
+  eta: 0.4                  # paper: eta = 0.4
+  radius_m: 15.0            # paper: r = 15.0
+
+thresholds:
+  source: calibrate         # 25th percentile of observed utilities (paper's procedure)
+  percentile: 25
+  reward: 2.8e-4            # paper's T_rw, used only with source: fixed
+  ego_reward: 8.3e-5        # paper's T_ego, used only with source: fixed
+
+experiment:
+  methods: [action, always, ego_reward, never, reward]
+  quantile_sets:
+    quartiles: [0.25, 0.5, 0.75]
+    median_extrema: [0.5, 0.9, 0.99]
+    extrema: [0.9, 0.95, 0.99]
+  seeds: [0, 1, 2, 3, 4]
+  calibration_seeds: [1000, 1001, 1002]
+  handshake: [false, true]
+  example_paths:
+    quantile_set: extrema
+    seed: 0
+    methods: [action, reward]
+
+compute:
+  blas_threads: 1

@@ -1,0 +1,125 @@
+"""Configuration: load, merge, fill defaults and validate against the JSON Schema.
+
+The schema (``msgutil/data/config.schema.yaml``, linked from
+``workflow/schemas/``) is the single source of keys, types and defaults.
+Errors name the offending key as a dotted path, e.g. ``experiment.quantile_sets.bad[0]``.
+"""
+
+from __future__ import annotations
+
+import copy
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import jsonschema
+import yaml
+
+SCHEMA_RESOURCE = "data/config.schema.yaml"
+
+
+class ConfigError(ValueError):
+    """A configuration key has a wrong name, type or value."""
+
+
+def schema() -> dict:
+    """The configuration JSON Schema as a dict."""
+    text = resources.files("msgutil").joinpath(SCHEMA_RESOURCE).read_text()
+    return yaml.safe_load(text)
+
+
+def _with_defaults(validator_class):
+    """A validator class that fills in ``default`` values while validating."""
+    validate_properties = validator_class.VALIDATORS["properties"]
+
+    def set_defaults(validator, properties, instance, subschema):
+        if isinstance(instance, dict):
+            for key, prop in properties.items():
+                if "default" in prop and key not in instance:
+                    instance[key] = copy.deepcopy(prop["default"])
+        yield from validate_properties(validator, properties, instance, subschema)
+
+    return jsonschema.validators.extend(validator_class, {"properties": set_defaults})
+
+
+_Validator = _with_defaults(jsonschema.Draft202012Validator)
+
+
+def _key_path(path) -> str:
+    out = ""
+    for part in path:
+        out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
+    return out or "<top level>"
+
+
+def _describe(error: jsonschema.ValidationError) -> str:
+    if error.validator == "additionalProperties" and isinstance(error.instance, dict):
+        allowed = sorted(error.schema.get("properties", {}))
+        extra = sorted(set(error.instance) - set(allowed))
+        where = _key_path(error.absolute_path)
+        keys = ", ".join(f"{where}.{k}" if error.absolute_path else k for k in extra)
+        return f"unknown config key {keys}; valid keys here: {', '.join(allowed)}"
+    return f"config key {_key_path(error.absolute_path)}: {error.message}"
+
+
+def deep_merge(base: dict, override: dict) -> dict:
+    """Recursively merge ``override`` into a copy of ``base`` (dicts merge, the rest replaces)."""
+    out = copy.deepcopy(base)
+    for key, value in override.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = deep_merge(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def validate(config: dict) -> dict:
+    """Return a validated copy of ``config`` with every default filled in.
+
+    Raises ConfigError naming the first offending key.
+    """
+    config = copy.deepcopy(config) if config is not None else {}
+    errors = sorted(_Validator(schema()).iter_errors(config), key=lambda e: list(e.absolute_path))
+    if errors:
+        raise ConfigError(_describe(errors[0]))
+    _check_semantics(config)
+    return config
+
+
+def _check_semantics(config: dict) -> None:
+    """Rules JSON Schema cannot express."""
+    exp = config["experiment"]
+    shared = sorted(set(exp["seeds"]) & set(exp["calibration_seeds"]))
+    if shared:
+        raise ConfigError(
+            f"config key experiment.calibration_seeds: seeds {shared} are also evaluation "
+            "seeds (experiment.seeds); calibration must use disjoint seeds"
+        )
+    example = exp["example_paths"]
+    if example["quantile_set"] not in exp["quantile_sets"]:
+        raise ConfigError(
+            "config key experiment.example_paths.quantile_set: "
+            f"{example['quantile_set']!r} is not one of experiment.quantile_sets "
+            f"({', '.join(exp['quantile_sets'])})"
+        )
+    lo, hi = config["field"]["clip_percentiles"]
+    if not lo < hi:
+        raise ConfigError(f"config key field.clip_percentiles: {lo} must be below {hi}")
+    lo, hi = config["gp"]["length_scale_bounds_m"]
+    if not lo < hi:
+        raise ConfigError(f"config key gp.length_scale_bounds_m: {lo} must be below {hi}")
+    window = config["field"]["window"]
+    if window is not None and (window[2] < 1 or window[3] < 1):
+        raise ConfigError("config key field.window: height and width must be at least 1 pixel")
+
+
+def load(*paths: str | Path) -> dict:
+    """Load, merge (later files override earlier ones) and validate YAML config files."""
+    merged: dict = {}
+    for path in paths:
+        with open(path) as fh:
+            data = yaml.safe_load(fh) or {}
+        if not isinstance(data, dict):
+            raise ConfigError(f"{path}: a config file must hold a mapping of keys")
+        merged = deep_merge(merged, data)
+    return validate(merged)

@@ -1,0 +1,1 @@
+../../src/msgutil/data/config.schema.yaml
