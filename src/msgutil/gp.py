@@ -1,0 +1,149 @@
+"""Exact Gaussian-process regression on the X# lattice with fixed hyperparameters.
+
+Every training input is a lattice point (row r, column c), and the separable RBF
+kernel factorises, k((r, c), (r', c')) = s^2 * Ky[r, r'] * Kx[c, c'], so the
+posterior mean over the whole lattice is ``m + s^2 * Ky[:, R] @ A @ Kx[:, C].T``
+with A the scatter of the weights alpha onto the used rows R and columns C
+(DESIGN.md section 3). Models are immutable: ``extend`` returns a new model
+whose Cholesky factor grows by one block, so "this model plus a hypothetical
+message" never touches the original.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from scipy.linalg import cholesky, solve_triangular
+
+
+@dataclass(frozen=True)
+class Hyper:
+    """Fixed GP hyperparameters; noise_var is the sensor noise variance."""
+
+    length_scale_m: float
+    signal_var: float
+    mean: float
+    noise_var: float
+
+
+class Lattice:
+    """The X# lattice with its 1-D kernel factors.
+
+    x_m: (nx,) column coordinates, y_m: (ny,) row coordinates (metres).
+    Kx: (nx, nx), Ky: (ny, ny) unit-variance RBF correlations.
+    """
+
+    def __init__(self, x_m: np.ndarray, y_m: np.ndarray, hyper: Hyper):
+        self.x_m = np.asarray(x_m, dtype=float)
+        self.y_m = np.asarray(y_m, dtype=float)
+        self.hyper = hyper
+        self.Kx = _rbf_1d(self.x_m, self.x_m, hyper.length_scale_m)
+        self.Ky = _rbf_1d(self.y_m, self.y_m, hyper.length_scale_m)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return len(self.y_m), len(self.x_m)
+
+    def kernel(self, rows_a, cols_a, rows_b, cols_b) -> np.ndarray:
+        """Cross-covariance (len(a), len(b)) between lattice points a and b."""
+        s2 = self.hyper.signal_var
+        return s2 * self.Ky[np.ix_(rows_a, rows_b)] * self.Kx[np.ix_(cols_a, cols_b)]
+
+
+def _rbf_1d(a: np.ndarray, b: np.ndarray, length_scale: float) -> np.ndarray:
+    diff = a[:, None] - b[None, :]
+    return np.exp(-0.5 * (diff / length_scale) ** 2)
+
+
+class LatticeGP:
+    """Posterior of a GP conditioned on noisy observations at lattice points.
+
+    rows, cols: (n,) int lattice indices; y: (n,) observations;
+    chol: (n, n) lower Cholesky factor of K + noise_var * I;
+    white: (n,) = chol^-1 (y - mean).
+    """
+
+    def __init__(self, lattice: Lattice, rows=None, cols=None, y=None, chol=None, white=None):
+        self.lattice = lattice
+        self.rows = np.zeros(0, dtype=np.intp) if rows is None else rows
+        self.cols = np.zeros(0, dtype=np.intp) if cols is None else cols
+        self.y = np.zeros(0) if y is None else y
+        self.chol = np.zeros((0, 0)) if chol is None else chol
+        self.white = np.zeros(0) if white is None else white
+
+    @property
+    def n(self) -> int:
+        """Number of observations."""
+        return len(self.y)
+
+    def extend(self, rows: np.ndarray, cols: np.ndarray, y: np.ndarray) -> LatticeGP:
+        """A new model with m more observations (rows, cols, y: (m,)); self is unchanged."""
+        lat, hyp = self.lattice, self.lattice.hyper
+        rows, cols, y = np.asarray(rows), np.asarray(cols), np.asarray(y, dtype=float)
+        k_new = lat.kernel(rows, cols, rows, cols) + hyp.noise_var * np.eye(len(y))
+        n, m = self.n, len(y)
+        chol = np.zeros((n + m, n + m))
+        chol[:n, :n] = self.chol
+        if n:
+            cross = solve_triangular(self.chol, lat.kernel(self.rows, self.cols, rows, cols), lower=True)
+            chol[n:, :n] = cross.T
+            corner = cholesky(k_new - cross.T @ cross, lower=True)
+            white_new = solve_triangular(corner, y - hyp.mean - cross.T @ self.white, lower=True)
+        else:
+            corner = cholesky(k_new, lower=True)
+            white_new = solve_triangular(corner, y - hyp.mean, lower=True)
+        chol[n:, n:] = corner
+        return LatticeGP(
+            lat,
+            np.concatenate([self.rows, rows]),
+            np.concatenate([self.cols, cols]),
+            np.concatenate([self.y, y]),
+            chol,
+            np.concatenate([self.white, white_new]),
+        )
+
+    @cached_property
+    def alpha(self) -> np.ndarray:
+        """(n,) weights (K + noise I)^-1 (y - mean)."""
+        if not self.n:
+            return np.zeros(0)
+        return solve_triangular(self.chol, self.white, lower=True, trans="T")
+
+    @cached_property
+    def mean_lattice(self) -> np.ndarray:
+        """(ny, nx) posterior mean at every lattice point (read-only)."""
+        lat = self.lattice
+        out = np.full(lat.shape, lat.hyper.mean)
+        if self.n:
+            used_rows, row_pos = np.unique(self.rows, return_inverse=True)
+            used_cols, col_pos = np.unique(self.cols, return_inverse=True)
+            scatter = np.zeros((len(used_rows), len(used_cols)))
+            np.add.at(scatter, (row_pos, col_pos), self.alpha)
+            out += lat.hyper.signal_var * (lat.Ky[:, used_rows] @ scatter @ lat.Kx[:, used_cols].T)
+        out.flags.writeable = False
+        return out
+
+    def variance(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+        """(m,) posterior variance of the latent field at lattice points (rows, cols: (m,))."""
+        prior = np.full(len(rows), self.lattice.hyper.signal_var)
+        if not self.n:
+            return prior
+        cross = self.lattice.kernel(self.rows, self.cols, rows, cols)
+        v = solve_triangular(self.chol, cross, lower=True)
+        return prior - np.einsum("ij,ij->j", v, v)
+
+    def predict(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+        """(m,) posterior mean at lattice points, by a direct kernel product."""
+        cross = self.lattice.kernel(rows, cols, self.rows, self.cols)
+        return self.lattice.hyper.mean + cross @ self.alpha
+
+    def log_marginal_likelihood(self) -> float:
+        """log p(y | hyperparameters)."""
+        return float(
+            -0.5 * self.white @ self.white
+            - np.log(np.diag(self.chol)).sum()
+            - 0.5 * self.n * np.log(2 * np.pi)
+        )
+

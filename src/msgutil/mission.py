@@ -1,0 +1,235 @@
+"""One mission: initialise, explore round-robin with optional broadcasts, aggregate.
+
+At its turn robot i senses teammates within r, plans greedily on its own GP,
+moves, measures (k x k points with N(0, noise_sd^2) noise), computes the
+message utility for every teammate, decides, broadcasts or not, and adds the
+data to its own GP. DESIGN.md section 1 ("Mission", "Beliefs", "Network")
+fixes the order and the belief updates.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from msgutil.field import Field
+from msgutil.gp import Hyper, Lattice, LatticeGP
+from msgutil.network import delivered, p_estimated
+from msgutil.objective import Objective
+from msgutil.planner import Grid, plan
+from msgutil.streams import stream
+from msgutil.utility import Context, Message, Teammate, decide, expected_utility, get_utility
+
+MAX_LAUNCH_DRAWS = 10_000
+
+
+@dataclass(frozen=True)
+class MissionSpec:
+    """Parameters shared by every cell (config sections mission, network, sensor)."""
+
+    n_robots: int = 4
+    budget: int = 10
+    spread_alpha: float = 0.2
+    objective_c: float = 1e-6
+    tie_rtol: float = 1e-9
+    eta: float = 0.4
+    radius_m: float = 15.0
+    noise_sd: float = 0.05
+
+    @classmethod
+    def from_config(cls, config: dict) -> MissionSpec:
+        m, net = config["mission"], config["network"]
+        return cls(
+            n_robots=m["n_robots"],
+            budget=m["budget"],
+            spread_alpha=m["spread_alpha"],
+            objective_c=m["objective_c"],
+            tie_rtol=m["tie_rtol"],
+            eta=net["eta"],
+            radius_m=net["radius_m"],
+            noise_sd=config["sensor"]["noise_sd"],
+        )
+
+
+@dataclass
+class Robot:
+    """A robot's true cell, own GP (first-hand + received data) and beliefs of teammates."""
+
+    cell: tuple[int, int]
+    model: LatticeGP
+    mates: dict[int, Teammate]
+    path: list[tuple[int, int]]
+
+
+@dataclass
+class MissionResult:
+    """steps: one dict per global step (see ``run_mission``); summary: the cell's outcome.
+
+    robots (final Robot states) and firsthand ((rows, cols, y) per global step)
+    are kept only with ``run_mission(..., keep_state=True)`` (tests).
+    """
+
+    steps: list[dict]
+    summary: dict
+    robots: list[Robot] | None = None
+    firsthand: list[tuple[np.ndarray, np.ndarray, np.ndarray]] | None = None
+
+
+def grid_of(field: Field) -> Grid:
+    """The planner's view of a field."""
+    return Grid(field.cell_valid, field.footprint, field.cell_centres_m)
+
+
+def launch_cells(cell_valid: np.ndarray, n_robots: int, spread_alpha: float, seed: int) -> list[tuple[int, int]]:
+    """Distinct valid start cells, uniform in a square of side ceil(alpha G) around a seeded launch cell."""
+    rng = stream(seed, "launch")
+    valid = np.argwhere(cell_valid)
+    side = math.ceil(spread_alpha * max(cell_valid.shape))
+    for _ in range(MAX_LAUNCH_DRAWS):
+        r, c = valid[rng.integers(len(valid))]
+        r0, c0 = r - (side - 1) // 2, c - (side - 1) // 2
+        inside = valid[
+            (valid[:, 0] >= r0) & (valid[:, 0] < r0 + side) & (valid[:, 1] >= c0) & (valid[:, 1] < c0 + side)
+        ]
+        if len(inside) >= n_robots:
+            chosen = inside[rng.choice(len(inside), n_robots, replace=False)]
+            return [(int(a), int(b)) for a, b in chosen]
+    raise ValueError(
+        f"no launch square of side {side} cells holds {n_robots} valid cells; "
+        "lower mission.n_robots or raise mission.spread_alpha"
+    )
+
+
+def final_estimate(
+    lattice: Lattice, measurements, field: Field, quantiles, gp_class=LatticeGP
+) -> tuple[np.ndarray, np.ndarray, float]:
+    """eq. 11: quantiles of the GP pooling every (rows, cols, y) measurement over X#.
+
+    Returns (estimates (|Q|,), truth (|Q|,), RMSE).
+    """
+    rows, cols, y = (np.concatenate(parts) for parts in zip(*measurements))
+    pooled = gp_class(lattice).extend(rows, cols, y)
+    valid = field.valid_points()
+    estimates = np.quantile(pooled.mean_lattice[valid], quantiles)
+    truth = np.quantile(field.values[valid], quantiles)
+    return estimates, truth, float(np.sqrt(np.mean((estimates - truth) ** 2)))
+
+
+def run_mission(
+    field: Field,
+    hyper: Hyper,
+    spec: MissionSpec,
+    method: str,
+    quantiles,
+    seed: int,
+    handshake: bool = False,
+    threshold: float = 0.0,
+    record: tuple[str, ...] = (),
+    *,
+    gp_class=LatticeGP,
+    objective_class=Objective,
+    utilities: Mapping | None = None,
+    keep_state: bool = False,
+) -> MissionResult:
+    """Simulate one cell.
+
+    method: utility deciding the broadcasts; record: further utilities whose
+    expected value U_<name> is logged at every step without affecting decisions
+    (calibration). Each step dict holds step, robot, row, col, u_<j> per
+    teammate (NaN for the robot itself), utility (U), sent, attempted,
+    successful, reached ("0,2": receivers reached), plus U_<name> for record.
+
+    gp_class, objective_class and utilities (a name -> utility mapping replacing
+    the registry) let tests run the same mission on the slow reference
+    implementation (msgutil.reference); keep_state keeps the final robots and
+    the first-hand measurements in the result.
+    """
+    lookup = get_utility if utilities is None else utilities.__getitem__
+    utility = lookup(method)
+    recorded = {name: lookup(name) for name in record}
+    lattice = Lattice(field.x_m, field.y_m, hyper)
+    grid = grid_of(field)
+    ctx = Context(grid, objective_class(quantiles, field.valid_points(), spec.objective_c), spec.tie_rtol)
+    prior = gp_class(lattice)
+    starts = launch_cells(field.cell_valid, spec.n_robots, spec.spread_alpha, seed)
+    n = spec.n_robots
+    robots = [
+        Robot(starts[i], prior, {j: Teammate(starts[j], prior) for j in range(n) if j != i}, [starts[i]])
+        for i in range(n)
+    ]
+    firsthand = []
+    steps = []
+    attempted = successful = 0
+    for t in range(n * spec.budget):
+        i, k = t % n, t // n
+        me = robots[i]
+        for j, mate in me.mates.items():
+            if grid.distance(me.cell, robots[j].cell) <= spec.radius_m:
+                mate.cell = robots[j].cell
+        me.cell = plan(me.model, me.cell, grid, ctx.objective, spec.tie_rtol, lambda: stream(seed, "ties", i, k))
+        me.path.append(me.cell)
+        rows, cols = grid.points(me.cell)
+        noise = stream(seed, "noise", i, k).normal(0.0, spec.noise_sd, len(rows))
+        msg = Message(i, me.cell, rows, cols, field.values[rows, cols] + noise)
+        firsthand.append((rows, cols, msg.y))
+
+        mates = sorted(me.mates)
+        p_est = np.array([p_estimated(grid.distance(me.cell, me.mates[j].cell), spec.eta, spec.radius_m) for j in mates])
+        u = np.array([utility(ctx, msg, me.model, me.mates[j]) for j in mates])
+        expected = expected_utility(u, p_est) if mates else 0.0
+        send = bool(mates) and decide(expected, threshold)
+        row = {"step": t, "robot": i, "row": me.cell[0], "col": me.cell[1]}
+        row.update({f"u_{j}": (u[mates.index(j)] if j in me.mates else math.nan) for j in range(n)})
+        row.update({"utility": expected, "sent": send})
+        for name, fn in recorded.items():
+            values = np.array([fn(ctx, msg, me.model, me.mates[j]) for j in mates])
+            row[f"U_{name}"] = expected_utility(values, p_est) if mates else math.nan
+
+        me.model = msg.added_to(me.model)
+        reached = []
+        if send:
+            for j in mates:
+                other = robots[j]
+                distance = grid.distance(me.cell, other.cell)
+                got_it = delivered(stream(seed, "comms", t, i, j).random(), distance, spec.eta, spec.radius_m)
+                if got_it:
+                    reached.append(j)
+                    other.model = msg.added_to(other.model)
+                    belief = other.mates[i]
+                    belief.cell = me.cell
+                    belief.model = msg.added_to(belief.model)
+                if (got_it if handshake else distance <= spec.radius_m):
+                    me.mates[j].model = msg.added_to(me.mates[j].model)
+            attempted += len(mates)
+            successful += len(reached)
+        row.update(
+            {
+                "attempted": len(mates) if send else 0,
+                "successful": len(reached),
+                "reached": ",".join(map(str, reached)),
+            }
+        )
+        steps.append(row)
+
+    estimates, truth, rmse = final_estimate(lattice, firsthand, field, quantiles, gp_class)
+    summary = {
+        "method": method,
+        "quantiles": [float(q) for q in quantiles],
+        "seed": int(seed),
+        "handshake": bool(handshake),
+        "threshold": float(threshold),
+        "attempted": int(attempted),
+        "successful": int(successful),
+        "rmse": rmse,
+        "estimates": estimates.tolist(),
+        "truth": truth.tolist(),
+        "paths": [[list(c) for c in r.path] for r in robots],
+        "n_robots": n,
+        "budget": spec.budget,
+    }
+    if keep_state:
+        return MissionResult(steps, summary, robots, firsthand)
+    return MissionResult(steps, summary)

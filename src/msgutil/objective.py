@@ -1,0 +1,65 @@
+"""The quantile standard-error objective of eq. 2-3.
+
+f(X; Y, GP) = d / |Q| + c * sum_{x in X} sigma^2(x), with
+d = sum_q |se_q(mu_before(X#)) - se_q(mu_after(X#))| and
+se_q(v) = sqrt(q (1 - q) / n) / p(v_q), p a Gaussian KDE of v with Scott's
+bandwidth evaluated at v_q, the q-quantile of v. sigma^2 is the variance of the
+model before adding X. A constant prediction has a zero-bandwidth KDE; its se
+is defined as 0 (DESIGN.md, "Objective").
+"""
+
+from __future__ import annotations
+
+import weakref
+
+import numpy as np
+
+from msgutil.gp import LatticeGP
+
+INV_SQRT_2PI = 1.0 / np.sqrt(2.0 * np.pi)
+
+
+def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
+    """(|Q|,) standard error of each sample quantile of values (n,).
+
+    The KDE matches scipy.stats.gaussian_kde (Scott's factor n^(-1/5) times the
+    sample standard deviation, ddof=1) but is evaluated only at the |Q| quantiles.
+    """
+    n = len(values)
+    q = np.asarray(quantiles, dtype=float)
+    spread = np.std(values, ddof=1)
+    if spread == 0.0:
+        return np.zeros(len(q))
+    bandwidth = spread * n ** (-1.0 / 5.0)
+    at = np.quantile(values, q)
+    z = (at[:, None] - values[None, :]) / bandwidth
+    density = np.exp(-0.5 * z * z).sum(axis=1) * (INV_SQRT_2PI / (n * bandwidth))
+    return np.sqrt(q * (1.0 - q) / n) / density
+
+
+class Objective:
+    """eq. 2 for one quantile set over the valid lattice points.
+
+    quantiles: (|Q|,); valid: (ny, nx) bool mask of X#; c: variance weight.
+    """
+
+    def __init__(self, quantiles, valid: np.ndarray, c: float):
+        self.quantiles = np.asarray(quantiles, dtype=float)
+        self.valid = valid
+        self.c = c
+        self._se_cache: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+    def se(self, gp: LatticeGP) -> np.ndarray:
+        """(|Q|,) se of the model's predicted quantiles over X# (memoised per model)."""
+        if gp not in self._se_cache:
+            self._se_cache[gp] = quantile_se(gp.mean_lattice[self.valid], self.quantiles)
+        return self._se_cache[gp]
+
+    def value(self, before: LatticeGP, after: LatticeGP, rows, cols) -> float:
+        """f for measurement points (rows, cols: (m,)); after = before plus the values Y there."""
+        d = np.abs(self.se(before) - self.se(after)).sum()
+        return d / len(self.quantiles) + self.variance_term(before, rows, cols)
+
+    def variance_term(self, gp: LatticeGP, rows, cols) -> float:
+        """c * sum of the model's variance at the points (rows, cols: (m,))."""
+        return self.c * float(gp.variance(rows, cols).sum())

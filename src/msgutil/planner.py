@@ -1,0 +1,88 @@
+"""Greedy one-step planning (eq. 4) over the valid +x, -x, +y, -y moves."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from msgutil.gp import LatticeGP
+from msgutil.objective import Objective
+
+# (d_row, d_col): +x, -x, +y, -y
+MOVES = ((0, 1), (0, -1), (1, 0), (-1, 0))
+
+
+class Grid:
+    """Cell geometry: which cells are valid and which lattice points each measures.
+
+    cell_valid: (G, G) bool; footprint: k; centres_m: (G, G, 2) (x, y) metres.
+    """
+
+    def __init__(self, cell_valid: np.ndarray, footprint: int, centres_m: np.ndarray):
+        self.cell_valid = cell_valid
+        self.footprint = footprint
+        self.centres_m = centres_m
+        offsets = np.arange(footprint)
+        self._dr = np.repeat(offsets, footprint)
+        self._dc = np.tile(offsets, footprint)
+
+    def points(self, cell) -> tuple[np.ndarray, np.ndarray]:
+        """(k*k,) lattice rows and cols measured from cell (row, col)."""
+        k = self.footprint
+        return cell[0] * k + self._dr, cell[1] * k + self._dc
+
+    def neighbours(self, cell) -> list[tuple[int, int]]:
+        """Valid cells one move away, in MOVES order."""
+        rows, cols = self.cell_valid.shape
+        out = []
+        for dr, dc in MOVES:
+            r, c = cell[0] + dr, cell[1] + dc
+            if 0 <= r < rows and 0 <= c < cols and self.cell_valid[r, c]:
+                out.append((r, c))
+        return out
+
+    def distance(self, a, b) -> float:
+        """Metres between the centres of cells a and b."""
+        return float(np.hypot(*(self.centres_m[a[0], a[1]] - self.centres_m[b[0], b[1]])))
+
+
+def planning_scores(gp: LatticeGP, candidates, grid: Grid, objective: Objective, exact=False):
+    """(len(candidates),) eq. 4 scores f(X; mu(X), GP) of measuring at each candidate cell.
+
+    With Y = mu_before(X) and fixed hyperparameters the posterior mean does not
+    change, so d = 0 and f reduces to the variance term; exact=True evaluates
+    the general formula instead (tests prove the two agree).
+    """
+    if not exact:
+        points = [grid.points(cell) for cell in candidates]
+        rows = np.concatenate([p[0] for p in points])
+        cols = np.concatenate([p[1] for p in points])
+        variance = gp.variance(rows, cols).reshape(len(candidates), -1)
+        return objective.c * variance.sum(axis=1)
+    scores = []
+    for cell in candidates:
+        rows, cols = grid.points(cell)
+        after = gp.extend(rows, cols, gp.mean_lattice[rows, cols])
+        scores.append(objective.value(gp, after, rows, cols))
+    return np.array(scores)
+
+
+def best_moves(gp: LatticeGP, cell, grid: Grid, objective: Objective, tie_rtol: float):
+    """The candidate cells whose score ties with the best one (MOVES order).
+
+    A cell with no valid neighbour yields itself (the robot measures in place).
+    """
+    candidates = grid.neighbours(cell)
+    if not candidates:
+        return [tuple(cell)]
+    scores = planning_scores(gp, candidates, grid, objective)
+    best = scores.max()
+    tied = np.isclose(scores, best, rtol=tie_rtol, atol=0.0)
+    return [c for c, t in zip(candidates, tied) if t]
+
+
+def plan(gp: LatticeGP, cell, grid: Grid, objective: Objective, tie_rtol: float, rng) -> tuple[int, int]:
+    """eq. 4: the next cell, ties broken uniformly with rng (drawn only on a tie)."""
+    best = best_moves(gp, cell, grid, objective, tie_rtol)
+    if len(best) == 1:
+        return best[0]
+    return best[int(rng().integers(len(best)))]

@@ -1,0 +1,18 @@
+"""Named random streams for common random numbers.
+
+Every draw comes from a Generator seeded by SeedSequence(seed, purpose, *keys),
+never from global state, so all methods run with one seed share the launch,
+the measurement noise of each (robot, k-th measurement) and the comms draw of
+each (step, sender, receiver), and the pilot survey of a calibration seed.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+PURPOSES = {"launch": 0, "noise": 1, "comms": 2, "ties": 3, "pilot": 4}
+
+
+def stream(seed: int, purpose: str, *keys: int) -> np.random.Generator:
+    """A Generator for (seed, purpose, keys...); the same arguments give the same draws."""
+    return np.random.default_rng(np.random.SeedSequence([int(seed), PURPOSES[purpose], *map(int, keys)]))

@@ -1,0 +1,132 @@
+"""Message utilities (eq. 6-10), the expected utility (eq. 8-9) and the decision.
+
+A utility takes the context of the sending robot i at one step and returns
+u^j for one teammate j. Config names map to implementations through
+``get_utility``; Always and Never are the constant baselines.
+"""
+
+from __future__ import annotations
+
+import math
+import weakref
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from msgutil.gp import LatticeGP
+from msgutil.objective import Objective
+from msgutil.planner import Grid, best_moves
+
+
+@dataclass
+class Message:
+    """M_t^i = (i, g^i_t, X^i_t, Y^i_t): sender, its cell, lattice points (rows, cols) and values y (k*k,)."""
+
+    sender: int
+    cell: tuple[int, int]
+    rows: np.ndarray
+    cols: np.ndarray
+    y: np.ndarray
+    _added: weakref.WeakKeyDictionary = field(default_factory=weakref.WeakKeyDictionary, repr=False)
+
+    def added_to(self, model: LatticeGP) -> LatticeGP:
+        """model conditioned on this message too (memoised per model)."""
+        if model not in self._added:
+            self._added[model] = model.extend(self.rows, self.cols, self.y)
+        return self._added[model]
+
+
+@dataclass
+class Teammate:
+    """What robot i believes of teammate j: last known cell g^j and the GP over M^j."""
+
+    cell: tuple[int, int]
+    model: LatticeGP
+
+
+@dataclass(frozen=True)
+class Context:
+    """What every utility may use: geometry, the objective and the planner's tie tolerance."""
+
+    grid: Grid
+    objective: Objective
+    tie_rtol: float
+
+
+def reward(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
+    """eq. 6: the reward i believes j would get, f(X; Y, GP^j); inf if j holds no data."""
+    if mate.model.n == 0:
+        return math.inf
+    return ctx.objective.value(mate.model, msg.added_to(mate.model), msg.rows, msg.cols)
+
+
+def action(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
+    """eq. 7: inf if j's greedy next move from g^j changes with the message, else the reward.
+
+    The greedy choice is compared as the set of tied-best moves, so no random
+    tie-break enters the sender's prediction of j.
+    """
+    if mate.model.n == 0:
+        return math.inf
+    without = best_moves(mate.model, mate.cell, ctx.grid, ctx.objective, ctx.tie_rtol)
+    with_msg = best_moves(msg.added_to(mate.model), mate.cell, ctx.grid, ctx.objective, ctx.tie_rtol)
+    if without != with_msg:
+        return math.inf
+    return reward(ctx, msg, own_before, mate)
+
+
+def ego_reward(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
+    """eq. 8: the reward i itself got, f(X; Y, GP^i) with GP^i before the new data."""
+    return ctx.objective.value(own_before, msg.added_to(own_before), msg.rows, msg.cols)
+
+
+def always(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
+    """eq. 9: infinite utility, every message is sent."""
+    return math.inf
+
+
+def never(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
+    """eq. 10: zero utility, no message is sent."""
+    return 0.0
+
+
+UTILITIES = {
+    "action": action,
+    "always": always,
+    "ego_reward": ego_reward,
+    "never": never,
+    "reward": reward,
+}
+
+# Which calibrated threshold each method compares against (paper: T_rw for Reward and Action).
+THRESHOLD_OF = {"action": "reward", "reward": "reward", "ego_reward": "ego_reward"}
+
+
+def get_utility(name: str):
+    """The utility function registered under a config name."""
+    try:
+        return UTILITIES[name]
+    except KeyError:
+        raise ValueError(f"unknown utility {name!r}; valid names: {', '.join(sorted(UTILITIES))}") from None
+
+
+def threshold_for(method: str, thresholds: dict) -> float:
+    """T for a method: T_rw or T_ego from thresholds {'reward', 'ego_reward'}; 0 for Always, inf for Never."""
+    if method == "always":
+        return 0.0
+    if method == "never":
+        return math.inf
+    return float(thresholds[THRESHOLD_OF[get_utility(method).__name__]])
+
+
+def expected_utility(utilities: np.ndarray, p_est: np.ndarray) -> float:
+    """eq. 8: U = sum_j p_est(j) u^j / (N - 1) over the N - 1 teammates; inf if any u^j is inf."""
+    utilities = np.asarray(utilities, dtype=float)
+    if np.isinf(utilities).any():
+        return math.inf
+    return float(np.dot(p_est, utilities) / len(utilities))
+
+
+def decide(expected: float, threshold: float) -> bool:
+    """Send iff U >= T (an infinite U always passes; Never's T is inf and U is 0)."""
+    return math.isinf(expected) or expected >= threshold
