@@ -1,0 +1,92 @@
+"""Command line: ``msgutil simulate`` runs one cell; ``msgutil bench`` times the simulator."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from threadpoolctl import threadpool_limits
+
+from msgutil import config as config_mod
+from msgutil import experiment
+from msgutil.field import Field
+from msgutil.pipeline import read_thresholds
+from msgutil.utility import UTILITIES, threshold_for
+
+DEFAULT_CONFIG = "config/config.yaml"
+
+
+def _hyper(args, config):
+    if Path(args.gp).exists():
+        return experiment.read_hyper(args.gp)
+    if config["gp"]["source"] == "fixed":
+        return experiment.hyper_from_config(config)
+    raise SystemExit(f"error: {args.gp} not found; run `snakemake --cores 2 {args.gp}` or set gp.source: fixed")
+
+
+def _threshold(args, config):
+    if args.threshold is not None:
+        return args.threshold
+    if args.method in ("always", "never"):
+        return threshold_for(args.method, {})
+    if Path(args.thresholds).exists():
+        return threshold_for(args.method, read_thresholds(args.thresholds))
+    if config["thresholds"]["source"] == "fixed":
+        return threshold_for(args.method, config["thresholds"])
+    raise SystemExit(
+        f"error: {args.thresholds} not found; run `snakemake --cores 2 {args.thresholds}`, "
+        "pass --threshold, or set thresholds.source: fixed"
+    )
+
+
+def simulate(args) -> int:
+    """Run one cell and write <out>/<stem>.json and .steps.csv."""
+    config = config_mod.load(*(args.config or [DEFAULT_CONFIG]))
+    sets = config["experiment"]["quantile_sets"]
+    if args.quantiles not in sets:
+        raise SystemExit(f"error: unknown quantile set {args.quantiles!r}; valid: {', '.join(sets)}")
+    cell = experiment.Cell(args.method, args.quantiles, args.seed, args.handshake)
+    with threadpool_limits(config["compute"]["blas_threads"]):
+        result = experiment.run_mission_for(
+            config, Field.load(args.field), _hyper(args, config), _threshold(args, config), cell
+        )
+    out = Path(args.out)
+    name = cell.stem.replace("/", "_")
+    experiment.write_cell(result, out / f"{name}.json", out / f"{name}.steps.csv")
+    if args.json:
+        print(json.dumps(result.summary, sort_keys=True))
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="msgutil", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    sim = sub.add_parser("simulate", help="run one method x quantile set x seed cell")
+    sim.add_argument("--config", action="append", help=f"config YAML, repeatable (default {DEFAULT_CONFIG})")
+    sim.add_argument("--method", required=True, choices=sorted(UTILITIES))
+    sim.add_argument("--quantiles", required=True, help="name of a quantile set in experiment.quantile_sets")
+    sim.add_argument("--seed", type=int, required=True)
+    sim.add_argument("--handshake", action="store_true", help="oracle handshake")
+    sim.add_argument("--threshold", type=float, help="message threshold T (default: calibrated)")
+    sim.add_argument("--field", default="results/field/field.npz")
+    sim.add_argument("--gp", default="results/calibration/gp.yaml")
+    sim.add_argument("--thresholds", default="results/calibration/thresholds.yaml")
+    sim.add_argument("--out", default="results/cli")
+    sim.add_argument("--json", action="store_true", help="print the summary as JSON")
+    sim.set_defaults(func=simulate)
+    return parser
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except config_mod.ConfigError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,138 @@
+"""The experiment: every method x quantile set x seed cell, with and without handshake.
+
+Also the file formats that connect the pipeline's stages: calibrated GP
+hyperparameters and thresholds (YAML), one JSON summary plus one CSV step log
+per cell, and the collected tables (Parquet).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from msgutil.field import Field
+from msgutil.gp import Hyper
+from msgutil.mission import MissionResult, MissionSpec, run_mission
+from msgutil.utility import threshold_for
+
+CELL_KEYS = ["method", "quantile_set", "seed", "handshake"]
+HANDSHAKE_DIR = {False: "no_handshake", True: "handshake"}
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One simulated configuration."""
+
+    method: str
+    quantile_set: str
+    seed: int
+    handshake: bool
+
+    @property
+    def stem(self) -> str:
+        """Relative path stem, e.g. extrema/action/no_handshake/seed0."""
+        return f"{self.quantile_set}/{self.method}/{HANDSHAKE_DIR[self.handshake]}/seed{self.seed}"
+
+
+def cells(config: dict) -> list[Cell]:
+    """Every cell of the experiment in a fixed order; Never has no handshake twin."""
+    exp = config["experiment"]
+    out = []
+    for quantile_set in exp["quantile_sets"]:
+        for method in exp["methods"]:
+            for handshake in exp["handshake"]:
+                if method == "never" and handshake:
+                    continue
+                out.extend(Cell(method, quantile_set, seed, handshake) for seed in exp["seeds"])
+    return out
+
+
+def hyper_from_config(config: dict) -> Hyper:
+    """The fixed GP hyperparameters of config (gp.source: fixed, or the fit's initial guess)."""
+    gp = config["gp"]
+    return Hyper(gp["length_scale_m"], gp["signal_var"], gp["mean"], config["sensor"]["noise_sd"] ** 2)
+
+
+def read_hyper(path) -> Hyper:
+    """Hyper from a gp.yaml written by ``write_yaml`` (keys of Hyper plus provenance)."""
+    data = read_yaml(path)
+    return Hyper(data["length_scale_m"], data["signal_var"], data["mean"], data["noise_var"])
+
+
+def run_mission_for(config: dict, field: Field, hyper: Hyper, threshold: float, cell: Cell) -> MissionResult:
+    """Simulate one cell with the given hyperparameters and message threshold T."""
+    quantiles = config["experiment"]["quantile_sets"][cell.quantile_set]
+    spec = MissionSpec.from_config(config)
+    result = run_mission(field, hyper, spec, cell.method, quantiles, cell.seed, cell.handshake, threshold)
+    result.summary["quantile_set"] = cell.quantile_set
+    return result
+
+
+def run_cell(config: dict, field: Field, hyper: Hyper, thresholds: dict, cell: Cell) -> MissionResult:
+    """Simulate one cell with the calibrated thresholds {'reward', 'ego_reward'}."""
+    return run_mission_for(config, field, hyper, threshold_for(cell.method, thresholds), cell)
+
+
+def write_cell(result: MissionResult, json_path, steps_path) -> None:
+    """The summary as JSON and the step log as CSV (both byte-stable)."""
+    write_json(result.summary, json_path)
+    Path(steps_path).parent.mkdir(parents=True, exist_ok=True)
+    pd.DataFrame(result.steps).to_csv(steps_path, index=False, float_format="%.17g")
+
+
+def collect(json_paths, steps_paths) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(cells, steps): one row per cell and one row per (cell, step), in the given order."""
+    summaries = [read_json(p) for p in json_paths]
+    cells_df = pd.DataFrame(
+        {
+            "method": [s["method"] for s in summaries],
+            "quantile_set": [s["quantile_set"] for s in summaries],
+            "seed": [s["seed"] for s in summaries],
+            "handshake": [s["handshake"] for s in summaries],
+            "threshold": [s["threshold"] for s in summaries],
+            "attempted": [s["attempted"] for s in summaries],
+            "successful": [s["successful"] for s in summaries],
+            "rmse": [s["rmse"] for s in summaries],
+        }
+    )
+    frames = []
+    for summary, path in zip(summaries, steps_paths):
+        frame = pd.read_csv(path, keep_default_na=False, na_values=["", "nan", "NaN"], dtype={"reached": str})
+        frames.append(frame.assign(**{key: summary[key] for key in CELL_KEYS})[CELL_KEYS + list(frame.columns)])
+    return cells_df, pd.concat(frames, ignore_index=True)
+
+
+def _plain(obj):
+    """JSON/YAML-ready copy: numpy scalars and arrays become Python numbers and lists."""
+    if isinstance(obj, dict):
+        return {str(k): _plain(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple, np.ndarray)):
+        return [_plain(v) for v in obj]
+    if isinstance(obj, np.generic):
+        return obj.item()
+    return obj
+
+
+def write_json(obj, path) -> None:
+    """Sorted-key, indented JSON (floats in shortest round-trip form)."""
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    Path(path).write_text(json.dumps(_plain(obj), indent=1, sort_keys=True, allow_nan=True) + "\n")
+
+
+def read_json(path) -> dict:
+    return json.loads(Path(path).read_text())
+
+
+def write_yaml(obj, path) -> None:
+    """Sorted-key YAML."""
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    Path(path).write_text(yaml.safe_dump(_plain(obj), sort_keys=True))
+
+
+def read_yaml(path) -> dict:
+    return yaml.safe_load(Path(path).read_text())

@@ -1,0 +1,131 @@
+"""The pipeline's stages as functions of (config, input paths, output paths).
+
+Snakemake's scripts and the ``msgutil`` command line both call these, so a
+stage behaves the same whether it runs in the DAG or by hand.
+"""
+
+from __future__ import annotations
+
+from contextlib import contextmanager, redirect_stderr, redirect_stdout
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from threadpoolctl import threadpool_limits
+
+from msgutil import calibration, experiment
+from msgutil.field import Field, build_field, quicklook
+from msgutil.mission import MissionSpec
+from msgutil.scene import make_scene
+
+DEFAULT_SCENE = "results/scene/synthetic_lake.tif"
+
+
+def raster_path(config: dict) -> str:
+    """The raster the field stage reads: field.raster, or the generated synthetic scene."""
+    return config["field"]["raster"] or DEFAULT_SCENE
+
+
+def scene(config: dict, out_tif) -> None:
+    """Write the synthetic lake scene."""
+    s = config["scene"]
+    Path(out_tif).parent.mkdir(parents=True, exist_ok=True)
+    make_scene(out_tif, s["seed"], s["width_px"], s["height_px"], s["extent_m"], s["wavelengths_nm"], s["patch_scales_m"])
+
+
+def field(config: dict, raster, out_npz, out_png) -> None:
+    """Preprocess the raster's band into the field and its quick-look."""
+    built = build_field({**config["field"], "raster": str(raster)})
+    Path(out_npz).parent.mkdir(parents=True, exist_ok=True)
+    built.save(out_npz)
+    quicklook(built, out_png)
+
+
+def fit_gp(config: dict, field_npz, out_yaml) -> None:
+    """GP hyperparameters: the pilot-survey fit (gp.source: fit) or the config's fixed values."""
+    fld = Field.load(field_npz)
+    noise_sd = config["sensor"]["noise_sd"]
+    init = experiment.hyper_from_config(config)
+    record = {"source": config["gp"]["source"]}
+    hyper = init
+    if config["gp"]["source"] == "fit":
+        seeds = config["experiment"]["calibration_seeds"]
+        rows, cols, y = calibration.pilot_survey(fld, noise_sd, seeds, config["gp"]["pilot_cells"])
+        hyper, lml = calibration.fit_hyper(fld, rows, cols, y, noise_sd**2, init, config["gp"]["length_scale_bounds_m"])
+        record.update(
+            {"log_marginal_likelihood": lml, "pilot_points": int(len(y)), "calibration_seeds": list(seeds)}
+        )
+    record.update(vars(hyper))
+    experiment.write_yaml(record, out_yaml)
+
+
+def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None:
+    """Thresholds at the configured percentile of the utilities observed with every message sent."""
+    fld = Field.load(field_npz)
+    hyper = experiment.read_hyper(gp_yaml)
+    exp, th = config["experiment"], config["thresholds"]
+    observed = calibration.calibration_utilities(
+        fld, hyper, MissionSpec.from_config(config), exp["quantile_sets"], exp["calibration_seeds"]
+    )
+    calibrated = calibration.thresholds_from(observed, th["percentile"])
+    chosen = calibrated if th["source"] == "calibrate" else {name: th[name] for name in calibrated}
+    record = {
+        "source": th["source"],
+        "percentile": th["percentile"],
+        "calibrated": calibrated,
+        "observed_count": {name: int(len(v)) for name, v in observed.items()},
+        **chosen,
+    }
+    experiment.write_yaml(record, out_yaml)
+    frame = pd.concat(
+        [pd.DataFrame({"utility": name, "value": values}) for name, values in observed.items()], ignore_index=True
+    )
+    Path(out_utilities).parent.mkdir(parents=True, exist_ok=True)
+    frame.to_csv(out_utilities, index=False, float_format="%.17g")
+
+
+def read_thresholds(path) -> dict:
+    """{'reward': T_rw, 'ego_reward': T_ego} from a thresholds.yaml."""
+    data = experiment.read_yaml(path)
+    return {name: data[name] for name in calibration.CALIBRATED_UTILITIES}
+
+
+def simulate(config: dict, field_npz, gp_yaml, thresholds_yaml, cell: experiment.Cell, out_json, out_steps):
+    """Run one cell and write its summary and step log; returns the MissionResult."""
+    result = experiment.run_cell(
+        config, Field.load(field_npz), experiment.read_hyper(gp_yaml), read_thresholds(thresholds_yaml), cell
+    )
+    experiment.write_cell(result, out_json, out_steps)
+    return result
+
+
+def read_utilities(path) -> dict:
+    """{utility name: (m,) observed values} from calibrate's CSV."""
+    frame = pd.read_csv(path)
+    return {name: group["value"].to_numpy(dtype=float) for name, group in frame.groupby("utility", sort=True)}
+
+
+def example_paths(json_paths) -> dict:
+    """{method: list over robots of (B+1, 2) int arrays of cells} from cell summaries."""
+    out = {}
+    for path in json_paths:
+        summary = experiment.read_json(path)
+        out[summary["method"]] = [np.asarray(p, dtype=int) for p in summary["paths"]]
+    return out
+
+
+@contextmanager
+def job(log_path, blas_threads: int = 1):
+    """Run a pipeline job: stdout and stderr go to its log, BLAS is pinned to blas_threads."""
+    Path(log_path).parent.mkdir(parents=True, exist_ok=True)
+    with open(log_path, "w") as log, redirect_stdout(log), redirect_stderr(log):
+        with threadpool_limits(blas_threads):
+            yield
+
+
+def collect(json_paths, steps_paths, out_cells, out_steps) -> None:
+    """Collect every cell into Parquet tables (see ``experiment.collect``)."""
+    cells_df, steps_df = experiment.collect(json_paths, steps_paths)
+    Path(out_cells).parent.mkdir(parents=True, exist_ok=True)
+    cells_df.to_parquet(out_cells, index=False)
+    steps_df.to_parquet(out_steps, index=False)

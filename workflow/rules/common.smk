@@ -1,0 +1,61 @@
+# Configuration validation, the list of cells and the paths shared by all rules.
+import os
+
+from snakemake.exceptions import WorkflowError
+
+from msgutil.config import ConfigError, validate
+from msgutil.experiment import cells
+from msgutil.pipeline import DEFAULT_SCENE, raster_path
+
+try:
+    _validated = validate(config)
+except ConfigError as err:
+    raise WorkflowError(f"invalid configuration: {err}")
+config.clear()
+config.update(_validated)
+
+# One BLAS thread per job: two jobs with two threads each on two cores are
+# many times slower than one thread per job (README, "Performance").
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_var] = str(config["compute"]["blas_threads"])
+
+RESULTS = "results"
+RASTER = raster_path(config)
+FIELD = f"{RESULTS}/field/field.npz"
+FIELD_PNG = f"{RESULTS}/field/field.png"
+GP = f"{RESULTS}/calibration/gp.yaml"
+THRESHOLDS = f"{RESULTS}/calibration/thresholds.yaml"
+UTILITIES = f"{RESULTS}/calibration/utilities.csv"
+CELLS = cells(config)
+CELL_JSON = [f"{RESULTS}/cells/{c.stem}.json" for c in CELLS]
+CELL_STEPS = [f"{RESULTS}/cells/{c.stem}.steps.csv" for c in CELLS]
+COLLECTED = f"{RESULTS}/collected/cells.parquet"
+COLLECTED_STEPS = f"{RESULTS}/collected/steps.parquet"
+TABLES = expand(f"{RESULTS}/tables/comms.{{ext}}", ext=["csv", "md", "tex"])
+STATS = f"{RESULTS}/stats/handshake_wilcoxon.json"
+FIGURE_NAMES = [
+    "tradeoff",
+    "cumulative_load",
+    "transmissions",
+    "rmse",
+    "example_paths",
+    "handshake",
+    "thresholds",
+    "rulegraph",
+]
+FIGURES = expand(
+    f"{RESULTS}/figures/{{name}}.{{ext}}", name=FIGURE_NAMES, ext=["pdf", "png"]
+)
+REPORT = f"{RESULTS}/replication.md"
+EXAMPLE = config["experiment"]["example_paths"]
+EXAMPLE_JSON = [
+    f"{RESULTS}/cells/{EXAMPLE['quantile_set']}/{m}/no_handshake/seed{EXAMPLE['seed']}.json"
+    for m in EXAMPLE["methods"]
+]
+
+
+def mission_params(wildcards):
+    """The configuration a cell depends on (changing anything else reruns no cell)."""
+    return {
+        key: config[key] for key in ("mission", "network", "sensor", "thresholds")
+    } | {"quantiles": config["experiment"]["quantile_sets"][wildcards.quantile_set]}

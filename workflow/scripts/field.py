@@ -1,0 +1,6 @@
+"""rule field: preprocess the raster's band into the field."""
+
+from msgutil import pipeline
+
+with pipeline.job(snakemake.log[0], snakemake.config["compute"]["blas_threads"]):
+    pipeline.field(snakemake.config, snakemake.input.raster, snakemake.output.npz, snakemake.output.png)
