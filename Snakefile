@@ -16,6 +16,7 @@ include: "workflow/rules/paper.smk"
 
 
 rule all:
+    default_target: True
     input:
         FIELD,
         FIELD_PNG,
@@ -24,4 +25,3 @@ rule all:
         STATS,
         FIGURES,
         REPORT,
-    default_target: True

@@ -63,20 +63,44 @@ class LatticeGP:
     rows, cols: (n,) int lattice indices; y: (n,) observations;
     chol: (n, n) lower Cholesky factor of K + noise_var * I;
     white: (n,) = chol^-1 (y - mean).
+    A model memoises chol^-1 K(X, P) for the point sets P it was asked about;
+    a model made by ``extend`` derives its own from its parent's in O(n m |P|).
     """
 
-    def __init__(self, lattice: Lattice, rows=None, cols=None, y=None, chol=None, white=None):
+    def __init__(self, lattice: Lattice, rows=None, cols=None, y=None, chol=None, white=None, parent=None):
         self.lattice = lattice
         self.rows = np.zeros(0, dtype=np.intp) if rows is None else rows
         self.cols = np.zeros(0, dtype=np.intp) if cols is None else cols
         self.y = np.zeros(0) if y is None else y
         self.chol = np.zeros((0, 0)) if chol is None else chol
         self.white = np.zeros(0) if white is None else white
+        self._whitened: dict = {}
+        # (parent's memo, parent's size) when made by extend; keeps no reference to the parent itself
+        self._parent = parent
 
     @property
     def n(self) -> int:
         """Number of observations."""
         return len(self.y)
+
+    def whitened(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+        """(n, m) chol^-1 K(X, P) for the lattice points P = (rows, cols), memoised."""
+        key = (rows.tobytes(), cols.tobytes())
+        out = self._whitened.get(key)
+        if out is None:
+            above = self._parent[0].get(key) if self._parent else None
+            if above is None:
+                cross = self.lattice.kernel(self.rows, self.cols, rows, cols)
+                out = solve_triangular(self.chol, cross, lower=True, check_finite=False)
+            else:
+                n0 = self._parent[1]
+                cross = self.lattice.kernel(self.rows[n0:], self.cols[n0:], rows, cols)
+                below = solve_triangular(
+                    self.chol[n0:, n0:], cross - self.chol[n0:, :n0] @ above, lower=True, check_finite=False
+                )
+                out = np.vstack([above, below])
+            self._whitened[key] = out
+        return out
 
     def extend(self, rows: np.ndarray, cols: np.ndarray, y: np.ndarray) -> LatticeGP:
         """A new model with m more observations (rows, cols, y: (m,)); self is unchanged."""
@@ -87,13 +111,13 @@ class LatticeGP:
         chol = np.zeros((n + m, n + m))
         chol[:n, :n] = self.chol
         if n:
-            cross = solve_triangular(self.chol, lat.kernel(self.rows, self.cols, rows, cols), lower=True)
+            cross = self.whitened(rows, cols)
             chol[n:, :n] = cross.T
-            corner = cholesky(k_new - cross.T @ cross, lower=True)
-            white_new = solve_triangular(corner, y - hyp.mean - cross.T @ self.white, lower=True)
+            corner = cholesky(k_new - cross.T @ cross, lower=True, check_finite=False)
+            resid = y - hyp.mean - cross.T @ self.white
         else:
-            corner = cholesky(k_new, lower=True)
-            white_new = solve_triangular(corner, y - hyp.mean, lower=True)
+            corner = cholesky(k_new, lower=True, check_finite=False)
+            resid = y - hyp.mean
         chol[n:, n:] = corner
         return LatticeGP(
             lat,
@@ -101,7 +125,8 @@ class LatticeGP:
             np.concatenate([self.cols, cols]),
             np.concatenate([self.y, y]),
             chol,
-            np.concatenate([self.white, white_new]),
+            np.concatenate([self.white, solve_triangular(corner, resid, lower=True, check_finite=False)]),
+            parent=(self._whitened, n),
         )
 
     @cached_property
@@ -109,7 +134,7 @@ class LatticeGP:
         """(n,) weights (K + noise I)^-1 (y - mean)."""
         if not self.n:
             return np.zeros(0)
-        return solve_triangular(self.chol, self.white, lower=True, trans="T")
+        return solve_triangular(self.chol, self.white, lower=True, trans="T", check_finite=False)
 
     @cached_property
     def mean_lattice(self) -> np.ndarray:
@@ -130,8 +155,7 @@ class LatticeGP:
         prior = np.full(len(rows), self.lattice.hyper.signal_var)
         if not self.n:
             return prior
-        cross = self.lattice.kernel(self.rows, self.cols, rows, cols)
-        v = solve_triangular(self.chol, cross, lower=True)
+        v = self.whitened(rows, cols)
         return prior - np.einsum("ij,ij->j", v, v)
 
     def predict(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:

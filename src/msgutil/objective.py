@@ -27,9 +27,9 @@ def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
     """
     n = len(values)
     q = np.asarray(quantiles, dtype=float)
+    if values.min() == values.max():  # constant: zero-bandwidth KDE, se defined as 0
+        return np.zeros(len(q))  # (np.std of a constant array can be ~1e-17, not 0)
     spread = np.std(values, ddof=1)
-    if spread == 0.0:
-        return np.zeros(len(q))
     bandwidth = spread * n ** (-1.0 / 5.0)
     at = np.quantile(values, q)
     z = (at[:, None] - values[None, :]) / bandwidth

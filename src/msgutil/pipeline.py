@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 from threadpoolctl import threadpool_limits
 
-from msgutil import calibration, experiment
+from msgutil import analysis, calibration, experiment, plots, report
 from msgutil.field import Field, build_field, quicklook
 from msgutil.mission import MissionSpec
 from msgutil.scene import make_scene
@@ -129,3 +129,55 @@ def collect(json_paths, steps_paths, out_cells, out_steps) -> None:
     Path(out_cells).parent.mkdir(parents=True, exist_ok=True)
     cells_df.to_parquet(out_cells, index=False)
     steps_df.to_parquet(out_steps, index=False)
+
+
+def table(cells_parquet, out_csv, out_md, out_tex) -> None:
+    """Table I from the collected cells."""
+    analysis.write_table(analysis.table_one(pd.read_parquet(cells_parquet)), out_csv, out_md, out_tex)
+
+
+def stats(cells_parquet, out_json) -> None:
+    """The handshake Wilcoxon test from the collected cells."""
+    analysis.write_json(analysis.handshake_wilcoxon(pd.read_parquet(cells_parquet)), out_json)
+
+
+def figure(name: str, inputs, stem, example: dict | None = None) -> None:
+    """Draw figure ``name`` from the rule's inputs (see workflow/rules/figures.smk)."""
+    if name in ("tradeoff", "rmse"):
+        cells = pd.read_parquet(inputs.cells)
+        (plots.tradeoff if name == "tradeoff" else plots.rmse_boxes)(cells, stem)
+    elif name in ("cumulative_load", "transmissions"):
+        series = analysis.step_series(pd.read_parquet(inputs.steps))
+        (plots.cumulative_load if name == "cumulative_load" else plots.transmissions_over_time)(series, stem)
+    elif name == "example_paths":
+        title = f"Example paths, {example['quantile_set']} quantiles, seed {example['seed']}"
+        plots.example_paths(Field.load(inputs.field), example_paths(inputs.cells), stem, title)
+    elif name == "handshake":
+        plots.handshake(pd.read_parquet(inputs.cells), experiment.read_json(inputs.stats), stem)
+    elif name == "thresholds":
+        plots.threshold_histogram(read_utilities(inputs.utilities), read_thresholds(inputs.thresholds), stem)
+    elif name == "rulegraph":
+        plots.rulegraph(Path(inputs.dot).read_text(), stem)
+    else:
+        raise ValueError(f"unknown figure {name!r}")
+
+
+def replication_report(config: dict, inputs, raster, out_md) -> None:
+    """results/replication.md: the paper's numbers beside the regenerated ones."""
+    cells = pd.read_parquet(inputs.cells)
+    hyper = experiment.read_yaml(inputs.gp)
+    thresholds = experiment.read_yaml(inputs.thresholds)
+    context = {
+        "field_source": str(raster),
+        "n_cells": int(len(cells)),
+        "n_robots": config["mission"]["n_robots"],
+        "steps": config["mission"]["n_robots"] * config["mission"]["budget"],
+        "gp_hyperparameters": {k: hyper[k] for k in ("length_scale_m", "signal_var", "mean", "noise_var")},
+        "gp_source": hyper["source"],
+        "thresholds": {name: thresholds[name] for name in calibration.CALIBRATED_UTILITIES},
+        "thresholds_source": thresholds["source"],
+    }
+    text = report.build_report(
+        experiment.read_yaml(inputs.reported), analysis.table_one(cells), experiment.read_json(inputs.stats), context
+    )
+    Path(out_md).write_text(text)

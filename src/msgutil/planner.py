@@ -53,11 +53,7 @@ def planning_scores(gp: LatticeGP, candidates, grid: Grid, objective: Objective,
     the general formula instead (tests prove the two agree).
     """
     if not exact:
-        points = [grid.points(cell) for cell in candidates]
-        rows = np.concatenate([p[0] for p in points])
-        cols = np.concatenate([p[1] for p in points])
-        variance = gp.variance(rows, cols).reshape(len(candidates), -1)
-        return objective.c * variance.sum(axis=1)
+        return np.array([objective.variance_term(gp, *grid.points(cell)) for cell in candidates])
     scores = []
     for cell in candidates:
         rows, cols = grid.points(cell)

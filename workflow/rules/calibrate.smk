@@ -6,12 +6,12 @@ rule fit_gp:
         field=FIELD,
     output:
         GP,
+    log:
+        f"{RESULTS}/logs/fit_gp.log",
     params:
         gp=config["gp"],
         sensor=config["sensor"],
         seeds=config["experiment"]["calibration_seeds"],
-    log:
-        f"{RESULTS}/logs/fit_gp.log",
     script:
         "../scripts/fit_gp.py"
 
@@ -23,11 +23,11 @@ rule calibrate:
     output:
         thresholds=THRESHOLDS,
         utilities=UTILITIES,
-    params:
-        mission=mission_params,
-        seeds=config["experiment"]["calibration_seeds"],
-        quantile_sets=config["experiment"]["quantile_sets"],
     log:
         f"{RESULTS}/logs/calibrate.log",
+    params:
+        mission=MISSION_CONFIG,
+        seeds=config["experiment"]["calibration_seeds"],
+        quantile_sets=config["experiment"]["quantile_sets"],
     script:
         "../scripts/calibrate.py"

@@ -54,8 +54,10 @@ EXAMPLE_JSON = [
 ]
 
 
+MISSION_CONFIG = {key: config[key] for key in ("mission", "network", "sensor")}
+
+
 def mission_params(wildcards):
     """The configuration a cell depends on (changing anything else reruns no cell)."""
-    return {
-        key: config[key] for key in ("mission", "network", "sensor", "thresholds")
-    } | {"quantiles": config["experiment"]["quantile_sets"][wildcards.quantile_set]}
+    quantiles = config["experiment"]["quantile_sets"][wildcards.quantile_set]
+    return MISSION_CONFIG | {"quantiles": quantiles}

@@ -4,10 +4,10 @@
 rule scene:
     output:
         DEFAULT_SCENE,
-    params:
-        scene=config["scene"],
     log:
         f"{RESULTS}/logs/scene.log",
+    params:
+        scene=config["scene"],
     script:
         "../scripts/scene.py"
 
@@ -18,9 +18,9 @@ rule field:
     output:
         npz=FIELD,
         png=report(FIELD_PNG, caption="../report/field.rst", category="Field"),
-    params:
-        field=config["field"],
     log:
         f"{RESULTS}/logs/field.log",
+    params:
+        field=config["field"],
     script:
         "../scripts/field.py"

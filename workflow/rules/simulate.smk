@@ -17,10 +17,10 @@ rule simulate:
     output:
         json=f"{RESULTS}/cells/{{quantile_set}}/{{method}}/{{handshake}}/seed{{seed}}.json",
         steps=f"{RESULTS}/cells/{{quantile_set}}/{{method}}/{{handshake}}/seed{{seed}}.steps.csv",
-    params:
-        mission=mission_params,
     log:
         f"{RESULTS}/logs/cells/{{quantile_set}}/{{method}}/{{handshake}}/seed{{seed}}.log",
+    params:
+        mission=mission_params,
     script:
         "../scripts/simulate.py"
 

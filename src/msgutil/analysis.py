@@ -1,0 +1,308 @@
+"""Aggregate simulated cells into the paper's Table I, the handshake test and time series.
+
+Inputs are the simulator's frames:
+
+- ``cells``: one row per simulated cell with columns ``method, quantile_set, seed,
+  handshake, threshold, attempted, successful, rmse``.
+- ``steps``: one row per (cell, global planning step) with the cell keys
+  ``method, quantile_set, seed, handshake`` plus ``step, robot, row, col, utility,
+  sent, attempted, successful``.
+
+Percent changes compare a method's cell with Always's cell of the same
+(quantile_set, seed), both without handshake (DESIGN.md, "Table I"). A change
+against an Always value of 0 is undefined (NaN) and every median skips NaN, so
+such pairs are excluded from the medians.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import scipy.stats
+
+METHODS = ("action", "always", "ego_reward", "never", "reward")
+DISPLAY_NAMES = {
+    "action": "Action",
+    "always": "Always",
+    "ego_reward": "Ego-reward",
+    "never": "Never",
+    "reward": "Reward",
+}
+PAIR_KEYS = ["quantile_set", "seed"]
+CELL_KEYS = ["method", "quantile_set", "seed", "handshake"]
+TABLE_COLUMNS = [
+    "attempted_mean",
+    "attempted_sd",
+    "attempted_median_decrease_pct",
+    "successful_mean",
+    "successful_sd",
+    "successful_median_decrease_pct",
+    "rmse_median_increase_pct",
+]
+ZERO_METHODS = ("wilcox", "zsplit")
+HEADLINE_ZERO_METHOD = "wilcox"
+JSON_SIGNIFICANT_DIGITS = 10
+
+
+def method_order(methods) -> list[str]:
+    """The given method names in the paper's order (unknown names last, sorted)."""
+    present = set(methods)
+    known = [m for m in METHODS if m in present]
+    return known + sorted(present - set(METHODS))
+
+
+def _sort_by_method(frame: pd.DataFrame, then: list[str]) -> pd.DataFrame:
+    """``frame`` sorted by method (paper order) and then by the ``then`` columns."""
+    rank = {m: i for i, m in enumerate(method_order(frame["method"]))}
+    keyed = frame.assign(_rank=frame["method"].map(rank))
+    return keyed.sort_values(["_rank", *then], kind="stable").drop(columns="_rank").reset_index(drop=True)
+
+
+def _no_handshake(cells: pd.DataFrame) -> pd.DataFrame:
+    return cells[~cells["handshake"].astype(bool)]
+
+
+def percent_change_vs_always(
+    cells: pd.DataFrame, column: str, decrease: bool = False
+) -> pd.DataFrame:
+    """Per-pair percent change of ``column`` against Always, no-handshake cells only.
+
+    Returns one row per (method != always, quantile_set, seed) that has an Always
+    twin, sorted by method order, set, seed; columns ``method, quantile_set, seed,
+    value, always, pct_change`` with ``pct_change = 100 * (value - always) / always``,
+    or ``100 * (always - value) / always`` when ``decrease`` is true.
+    ``pct_change`` is NaN where ``always == 0`` (undefined; medians skip it).
+    """
+    base = _no_handshake(cells)
+    always = base.loc[base["method"] == "always", PAIR_KEYS + [column]]
+    always = always.rename(columns={column: "always"})
+    others = base.loc[base["method"] != "always", ["method"] + PAIR_KEYS + [column]]
+    pairs = others.rename(columns={column: "value"}).merge(always, on=PAIR_KEYS, how="inner")
+    value = pairs["value"].to_numpy(dtype=float)
+    ref = pairs["always"].to_numpy(dtype=float)
+    change = (ref - value) if decrease else (value - ref)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        pct = np.where(ref == 0, np.nan, 100.0 * change / ref)
+    pairs["pct_change"] = pct
+    return _sort_by_method(pairs, PAIR_KEYS)
+
+
+def table_one(cells: pd.DataFrame) -> pd.DataFrame:
+    """The paper's Table I from the no-handshake cells.
+
+    Index ``method`` (display names, paper order, only methods present); columns
+    ``TABLE_COLUMNS``. Mean and sample sd (ddof=1) are over all (set, seed) cells
+    of a method; each ``*_median_*_pct`` is the median over (set, seed) pairs of the
+    per-pair percent change against Always (NaN changes skipped). Always's change
+    columns are NaN (the paper prints "--").
+    """
+    base = _no_handshake(cells)
+    order = method_order(base["method"])
+    stats = base.groupby("method")[["attempted", "successful"]].agg(["mean", "std"])
+    table = pd.DataFrame(index=pd.Index(order, name="method"), columns=TABLE_COLUMNS, dtype=float)
+    for col in ("attempted", "successful"):
+        table[f"{col}_mean"] = stats[(col, "mean")].astype(float)
+        table[f"{col}_sd"] = stats[(col, "std")].astype(float)
+    changes = {
+        "attempted_median_decrease_pct": ("attempted", True),
+        "successful_median_decrease_pct": ("successful", True),
+        "rmse_median_increase_pct": ("rmse", False),
+    }
+    for name, (col, decrease) in changes.items():
+        medians = percent_change_vs_always(base, col, decrease).groupby("method")["pct_change"].median()
+        table[name] = medians.reindex(order).astype(float)
+    table.index = pd.Index([DISPLAY_NAMES.get(m, m) for m in order], name="method")
+    return table
+
+
+def _paper_number(x: float) -> str:
+    """A number as the paper prints it: rounded to 2 decimals, shortest repr."""
+    return str(round(float(x), 2) + 0.0)
+
+
+def format_table_cells(table: pd.DataFrame, percent: str = "%") -> pd.DataFrame:
+    """Table I as display strings in the paper's five columns; NaN shows as ``--``.
+
+    ``percent`` is the percent sign to append (``"\\%"`` for LaTeX).
+    """
+
+    def number(x):
+        return "--" if pd.isna(x) else _paper_number(x)
+
+    def pair(mean, sd):
+        return "--" if pd.isna(mean) else f"({number(mean)}, {number(sd)})"
+
+    def pct(x):
+        return "--" if pd.isna(x) else f"{_paper_number(x)}{percent}"
+
+    out = pd.DataFrame(index=table.index)
+    out["Attempted (μ, σ)"] = [pair(m, s) for m, s in zip(table["attempted_mean"], table["attempted_sd"])]
+    out["Median Decrease (attempted)"] = table["attempted_median_decrease_pct"].map(pct)
+    out["Successful (μ, σ)"] = [pair(m, s) for m, s in zip(table["successful_mean"], table["successful_sd"])]
+    out["Median Decrease (successful)"] = table["successful_median_decrease_pct"].map(pct)
+    out["Median RMSE Increase"] = table["rmse_median_increase_pct"].map(pct)
+    return out
+
+
+def table_markdown(table: pd.DataFrame) -> str:
+    """Table I as a Markdown table (paper formatting), ending in a newline."""
+    cells = format_table_cells(table)
+    header = ["Method", *cells.columns]
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join([":---"] + ["---:"] * len(cells.columns)) + "|"]
+    for method, row in cells.iterrows():
+        lines.append("| " + " | ".join([str(method), *row]) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def table_latex(table: pd.DataFrame) -> str:
+    """Table I as a LaTeX ``tabular`` with the paper's layout (``c||cc|cc|c``)."""
+    cells = format_table_cells(table, percent="\\%")
+    lines = [
+        "\\begin{tabular}{c||cc|cc|c}",
+        "  \\textit{Method} & \\textit{Attempted} & \\textit{Median} & \\textit{Successful}"
+        " & \\textit{Median} & \\textit{Median} \\\\",
+        "   & \\textit{($\\mu, \\sigma$)} & \\textit{Decrease} & \\textit{($\\mu, \\sigma$)}"
+        " & \\textit{Decrease} & \\textit{RMSE Increase} \\\\",
+        "  \\hline",
+    ]
+    for method, row in cells.iterrows():
+        lines.append("  " + " & ".join([str(method), *row]) + " \\\\")
+    lines.append("\\end{tabular}")
+    return "\n".join(lines) + "\n"
+
+
+def write_table(table: pd.DataFrame, csv_path, md_path, tex_path) -> None:
+    """Write Table I as CSV (4 decimals, empty for NaN), Markdown and LaTeX."""
+    table.to_csv(csv_path, float_format="%.4f", na_rep="", lineterminator="\n")
+    Path(md_path).write_text(table_markdown(table))
+    Path(tex_path).write_text(table_latex(table))
+
+
+def _rank_sums(d: np.ndarray, zero_method: str) -> tuple[float, float]:
+    """Wilcoxon rank sums (R+, R-) of differences ``d`` (1D).
+
+    ``wilcox`` drops zeros before ranking; ``zsplit`` ranks them and splits their
+    ranks equally between R+ and R-. Ties share the average rank.
+    """
+    if zero_method == "wilcox":
+        d = d[d != 0]
+    ranks = scipy.stats.rankdata(np.abs(d))
+    zero_half = ranks[d == 0].sum() / 2
+    return float(ranks[d > 0].sum() + zero_half), float(ranks[d < 0].sum() + zero_half)
+
+
+def _direction(median_difference: float) -> str:
+    if median_difference < 0:
+        return "handshake lower"
+    if median_difference > 0:
+        return "handshake higher"
+    return "no difference"
+
+
+def handshake_pairs(cells: pd.DataFrame) -> pd.DataFrame:
+    """Paired RMSE with and without handshake for every (method != never, set, seed).
+
+    Columns ``method, quantile_set, seed, rmse_handshake, rmse_no_handshake,
+    difference`` (handshake minus no handshake), sorted by method order, set, seed.
+    """
+    keys = ["method", *PAIR_KEYS]
+    arms = cells.loc[cells["method"] != "never", keys + ["handshake", "rmse"]]
+    hs = arms[arms["handshake"].astype(bool)].drop(columns="handshake")
+    no = arms[~arms["handshake"].astype(bool)].drop(columns="handshake")
+    pairs = hs.rename(columns={"rmse": "rmse_handshake"}).merge(
+        no.rename(columns={"rmse": "rmse_no_handshake"}), on=keys, how="inner"
+    )
+    pairs["difference"] = pairs["rmse_handshake"] - pairs["rmse_no_handshake"]
+    return _sort_by_method(pairs, PAIR_KEYS)
+
+
+def handshake_wilcoxon(cells: pd.DataFrame) -> dict:
+    """One-sided Wilcoxon signed-rank test, H1: RMSE with handshake is lower.
+
+    ``scipy.stats.wilcoxon(x=rmse_handshake, y=rmse_no_handshake, alternative="less")``
+    over the pairs of ``handshake_pairs``. Its statistic ``T`` is R+ (the rank sum
+    of positive hs - no_hs differences), so a small ``T`` favours the handshake.
+    Returns a JSON-ready dict; its ``note`` field explains the headline zero
+    handling and where ``direction`` comes from.
+    """
+    pairs = handshake_pairs(cells)
+    x = pairs["rmse_handshake"].to_numpy(dtype=float)
+    y = pairs["rmse_no_handshake"].to_numpy(dtype=float)
+    d = x - y
+    nonzero = d[d != 0]
+    median_nonzero = float(np.median(nonzero)) if len(nonzero) else 0.0
+    out = {
+        "n_pairs": len(d),
+        "n_zero_differences": int(np.sum(d == 0)),
+        "alternative": "less (x = rmse with handshake, y = rmse without)",
+        "headline": HEADLINE_ZERO_METHOD,
+        "note": (
+            "Headline uses scipy's default zero_method='wilcox', which drops zero "
+            "differences: they are exact ties from Always, which ignores beliefs, so "
+            "the handshake cannot change it and those pairs carry no evidence either way. "
+            "zsplit is reported as a sensitivity check. direction comes from the median "
+            "of the non-zero differences (the ones the headline test ranks): with many "
+            "exact ties the median over all pairs is often exactly 0."
+        ),
+        "median_difference": float(np.median(d)) if len(d) else math.nan,
+        "median_nonzero_difference": median_nonzero,
+        "direction": _direction(median_nonzero),
+        "median_difference_by_method": {
+            m: float(g.median()) for m, g in pairs.groupby("method")["difference"]
+        },
+    }
+    for zero_method in ZERO_METHODS:
+        result = scipy.stats.wilcoxon(x, y, zero_method=zero_method, alternative="less")
+        r_plus, r_minus = _rank_sums(d, zero_method)
+        out[zero_method] = {
+            "T": float(result.statistic),
+            "r_plus": r_plus,
+            "r_minus": r_minus,
+            "p": float(result.pvalue),
+        }
+    out["significant_at_0.05"] = bool(out[HEADLINE_ZERO_METHOD]["p"] <= 0.05)
+    return out
+
+
+def _json_ready(obj):
+    """Plain Python types with floats rounded to ``JSON_SIGNIFICANT_DIGITS``; NaN -> None."""
+    if isinstance(obj, dict):
+        return {str(k): _json_ready(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_json_ready(v) for v in obj]
+    if isinstance(obj, (bool, np.bool_)):
+        return bool(obj)
+    if isinstance(obj, (int, np.integer)):
+        return int(obj)
+    if isinstance(obj, (float, np.floating)):
+        x = float(obj)
+        return None if not math.isfinite(x) else float(f"{x:.{JSON_SIGNIFICANT_DIGITS}g}")
+    return obj
+
+
+def write_json(obj, path) -> None:
+    """Write ``obj`` as byte-stable JSON: sorted keys, rounded floats, NaN/inf as null."""
+    text = json.dumps(_json_ready(obj), sort_keys=True, indent=2, allow_nan=False)
+    Path(path).write_text(text + "\n")
+
+
+def step_series(steps: pd.DataFrame) -> pd.DataFrame:
+    """Mean per-step transmissions over the no-handshake cells.
+
+    Returns one row per (method, step), sorted by method order then step; columns
+    ``method, step, attempted, successful, cumulative_attempted`` (means over cells;
+    the cumulative sum is taken per cell before averaging).
+    """
+    base = _no_handshake(steps).sort_values([*CELL_KEYS, "step"])
+    base = base.assign(cumulative_attempted=base.groupby(CELL_KEYS)["attempted"].cumsum())
+    series = (
+        base.groupby(["method", "step"])[["attempted", "successful", "cumulative_attempted"]]
+        .mean()
+        .astype(float)
+        .reset_index()
+    )
+    return _sort_by_method(series, ["step"])

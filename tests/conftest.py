@@ -1,0 +1,59 @@
+"""Shared pytest fixtures and helpers."""
+
+# --- simulator fixtures (GP / objective / utility / mission tests) --------------------------
+
+import numpy as np
+import pytest
+from threadpoolctl import threadpool_limits
+
+from msgutil.field import discretise
+from msgutil.gp import Hyper, Lattice
+
+# One BLAS thread: the simulator's matrices are small, and several threads per
+# process on a shared machine make the mission tests many times slower (DESIGN.md 3).
+threadpool_limits(1)
+
+
+def make_field(G: int, k: int, extent=(40.0, 40.0), seed: int = 0, invalid=None):
+    """A small synthetic msgutil.field.Field: smooth random bumps on the (G*k, G*k) lattice.
+
+    invalid: None or a (G, G) bool mask of cells to make invalid (NaN pixels).
+    The image has one pixel per lattice point, so ``discretise`` reads it exactly.
+    """
+    rng = np.random.default_rng(seed)
+    n = G * k
+    r, c = np.meshgrid(np.arange(n) + 0.5, np.arange(n) + 0.5, indexing="ij")
+    image = np.zeros((n, n))
+    for _ in range(6):
+        r0, c0 = rng.uniform(0, n, 2)
+        width = rng.uniform(0.1, 0.3) * n
+        image += rng.uniform(0.3, 1.0) * np.exp(-0.5 * ((r - r0) ** 2 + (c - c0) ** 2) / width**2)
+    image = (image - image.min()) / (image.max() - image.min())
+    if invalid is not None:
+        image[np.repeat(np.repeat(np.asarray(invalid, bool), k, 0), k, 1)] = np.nan
+    return discretise(image, G, k, tuple(float(v) for v in extent), source=f"synthetic seed {seed}")
+
+
+def corner_invalid(G: int) -> np.ndarray:
+    """(G, G) mask of invalid cells: a block in one corner and two cells in the opposite one.
+
+    Leaves every valid cell with a valid neighbour (no robot is ever stuck).
+    """
+    mask = np.zeros((G, G), bool)
+    mask[: G // 4, : G // 3] = True
+    mask[-1, -2:] = True
+    return mask
+
+
+SIM_HYPER = Hyper(length_scale_m=8.0, signal_var=0.05, mean=0.4, noise_var=0.05**2)
+
+
+@pytest.fixture
+def sim_hyper() -> Hyper:
+    return SIM_HYPER
+
+
+@pytest.fixture
+def small_lattice() -> Lattice:
+    """A 9 x 12 lattice with uneven spacing in x and y (metres)."""
+    return Lattice(np.arange(12) * 1.7 + 0.3, np.arange(9) * 2.1 + 0.5, SIM_HYPER)

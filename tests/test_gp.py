@@ -1,0 +1,213 @@
+"""LatticeGP against a dense numpy solve, scikit-learn and its own invariants."""
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose, assert_array_equal
+from sklearn.gaussian_process import GaussianProcessRegressor
+from sklearn.gaussian_process.kernels import RBF, ConstantKernel
+
+from msgutil.gp import Hyper, Lattice, LatticeGP
+from msgutil.reference import DenseGP
+
+
+def random_lattice(rng, mean=0.4):
+    ny, nx = rng.integers(5, 11, 2)
+    hyper = Hyper(
+        length_scale_m=float(rng.uniform(1.5, 6.0)),
+        signal_var=float(rng.uniform(0.02, 1.5)),
+        mean=mean,
+        noise_var=float(rng.uniform(0.01, 0.2) ** 2),
+    )
+    x = np.sort(rng.uniform(0, 25, nx))
+    y = np.sort(rng.uniform(0, 18, ny))
+    return Lattice(x, y, hyper)
+
+
+def random_data(rng, lattice, n, duplicates=True):
+    ny, nx = lattice.shape
+    rows = rng.integers(0, ny, n)
+    cols = rng.integers(0, nx, n)
+    if duplicates:  # revisits: repeat a few points exactly
+        rows[-3:], cols[-3:] = rows[:3], cols[:3]
+    y = lattice.hyper.mean + rng.normal(0, 0.5, n)
+    return rows, cols, y
+
+
+def coords(lattice, rows, cols):
+    return np.column_stack([lattice.x_m[cols], lattice.y_m[rows]])
+
+
+def dense_kernel(lattice, a, b):
+    """s2 exp(-|a - b|^2 / (2 l^2)) on (m, 2) metre coordinates, written from scratch."""
+    h = lattice.hyper
+    sq = ((a[:, None, :] - b[None, :, :]) ** 2).sum(-1)
+    return h.signal_var * np.exp(-0.5 * sq / h.length_scale_m**2)
+
+
+def dense_posterior(lattice, rows, cols, y):
+    """(mean, variance) over the whole lattice by np.linalg.solve."""
+    h = lattice.hyper
+    ny, nx = lattice.shape
+    rr, cc = np.meshgrid(np.arange(ny), np.arange(nx), indexing="ij")
+    star = coords(lattice, rr.ravel(), cc.ravel())
+    train = coords(lattice, rows, cols)
+    k = dense_kernel(lattice, train, train) + h.noise_var * np.eye(len(y))
+    ks = dense_kernel(lattice, star, train)
+    mean = h.mean + ks @ np.linalg.solve(k, y - h.mean)
+    var = h.signal_var - np.einsum("ij,ji->i", ks, np.linalg.solve(k, ks.T))
+    return mean.reshape(ny, nx), var.reshape(ny, nx)
+
+
+def sklearn_gpr(lattice, rows, cols, y):
+    h = lattice.hyper
+    kernel = ConstantKernel(h.signal_var, "fixed") * RBF(h.length_scale_m, "fixed")
+    gpr = GaussianProcessRegressor(kernel=kernel, alpha=h.noise_var, optimizer=None, normalize_y=False)
+    return gpr.fit(coords(lattice, rows, cols), y - h.mean)
+
+
+def all_points(lattice):
+    ny, nx = lattice.shape
+    rr, cc = np.meshgrid(np.arange(ny), np.arange(nx), indexing="ij")
+    return rr.ravel(), cc.ravel()
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_posterior_equals_dense_solve_and_sklearn(seed):
+    rng = np.random.default_rng(seed)
+    lat = random_lattice(rng)
+    rows, cols, y = random_data(rng, lat, int(rng.integers(5, 40)))
+    gp = LatticeGP(lat).extend(rows, cols, y)
+    mean, var = dense_posterior(lat, rows, cols, y)
+    rr, cc = all_points(lat)
+
+    assert_allclose(gp.mean_lattice, mean, rtol=1e-9, atol=1e-12)
+    assert_allclose(gp.predict(rr, cc), mean.ravel(), rtol=1e-9, atol=1e-12)
+    assert_allclose(gp.variance(rr, cc), var.ravel(), rtol=1e-8, atol=1e-13)
+
+    gpr = sklearn_gpr(lat, rows, cols, y)
+    mu, sd = gpr.predict(coords(lat, rr, cc), return_std=True)
+    assert_allclose(gp.mean_lattice.ravel(), lat.hyper.mean + mu, rtol=1e-9, atol=1e-12)
+    assert_allclose(gp.variance(rr, cc), sd**2, rtol=1e-8, atol=1e-13)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_dense_reference_gp_equals_lattice_gp(seed):
+    rng = np.random.default_rng(100 + seed)
+    lat = random_lattice(rng)
+    rows, cols, y = random_data(rng, lat, 25)
+    fast, slow = LatticeGP(lat), DenseGP(lat)
+    for block in np.array_split(np.arange(25), 3):
+        fast = fast.extend(rows[block], cols[block], y[block])
+        slow = slow.extend(rows[block], cols[block], y[block])
+        rr, cc = all_points(lat)
+        assert slow.n == fast.n
+        assert_allclose(slow.mean_lattice, fast.mean_lattice, rtol=1e-9, atol=1e-12)
+        assert_allclose(slow.variance(rr, cc), fast.variance(rr, cc), rtol=1e-8, atol=1e-13)
+
+
+def test_empty_model_is_the_prior(small_lattice):
+    gp = LatticeGP(small_lattice)
+    rr, cc = all_points(small_lattice)
+    assert gp.n == 0
+    assert_array_equal(gp.mean_lattice, np.full(small_lattice.shape, small_lattice.hyper.mean))
+    assert_array_equal(gp.variance(rr, cc), np.full(len(rr), small_lattice.hyper.signal_var))
+    assert_array_equal(gp.predict(rr, cc), np.full(len(rr), small_lattice.hyper.mean))
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_incremental_extend_equals_one_shot(seed):
+    rng = np.random.default_rng(200 + seed)
+    lat = random_lattice(rng)
+    n = 30
+    rows, cols, y = random_data(rng, lat, n)
+    one_shot = LatticeGP(lat).extend(rows, cols, y)
+    cuts = np.sort(rng.choice(np.arange(1, n), 4, replace=False))
+    inc = LatticeGP(lat)
+    for block in np.split(np.arange(n), cuts):
+        inc = inc.extend(rows[block], cols[block], y[block])
+    rr, cc = all_points(lat)
+    assert inc.n == one_shot.n == n
+    assert_allclose(inc.chol, one_shot.chol, rtol=1e-9, atol=1e-12)
+    assert_allclose(inc.mean_lattice, one_shot.mean_lattice, rtol=1e-10, atol=1e-12)
+    assert_allclose(inc.variance(rr, cc), one_shot.variance(rr, cc), rtol=1e-9, atol=1e-13)
+    assert_allclose(inc.log_marginal_likelihood(), one_shot.log_marginal_likelihood(), rtol=1e-11)
+
+
+def test_extend_does_not_mutate(small_lattice):
+    rng = np.random.default_rng(3)
+    rows, cols, y = random_data(rng, small_lattice, 12)
+    base = LatticeGP(small_lattice).extend(rows[:6], cols[:6], y[:6])
+    rr, cc = all_points(small_lattice)
+    snapshot = {
+        "rows": base.rows.copy(), "cols": base.cols.copy(), "y": base.y.copy(),
+        "chol": base.chol.copy(), "white": base.white.copy(),
+        "mean": base.mean_lattice.copy(), "var": base.variance(rr, cc),
+    }  # fmt: skip
+    child = base.extend(rows[6:], cols[6:], y[6:])
+    assert child is not base and child.n == 12 and base.n == 6
+    assert_array_equal(base.rows, snapshot["rows"])
+    assert_array_equal(base.cols, snapshot["cols"])
+    assert_array_equal(base.y, snapshot["y"])
+    assert_array_equal(base.chol, snapshot["chol"])
+    assert_array_equal(base.white, snapshot["white"])
+    assert_array_equal(base.mean_lattice, snapshot["mean"])
+    assert_array_equal(base.variance(rr, cc), snapshot["var"])
+    # and the base still equals a model built directly on its six points
+    fresh = LatticeGP(small_lattice).extend(rows[:6], cols[:6], y[:6])
+    assert_allclose(base.mean_lattice, fresh.mean_lattice, rtol=0, atol=0)
+    with pytest.raises(ValueError):
+        base.mean_lattice[0, 0] = 1.0  # read-only
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_log_marginal_likelihood_equals_sklearn(seed):
+    rng = np.random.default_rng(300 + seed)
+    lat = random_lattice(rng, mean=0.0)
+    rows, cols, y = random_data(rng, lat, int(rng.integers(3, 30)))
+    gp = LatticeGP(lat).extend(rows, cols, y)
+    gpr = sklearn_gpr(lat, rows, cols, y)
+    assert_allclose(gp.log_marginal_likelihood(), gpr.log_marginal_likelihood_value_, rtol=1e-10)
+    # and in closed form
+    k = dense_kernel(lat, coords(lat, rows, cols), coords(lat, rows, cols)) + lat.hyper.noise_var * np.eye(len(y))
+    closed = -0.5 * y @ np.linalg.solve(k, y) - 0.5 * np.linalg.slogdet(k)[1] - 0.5 * len(y) * np.log(2 * np.pi)
+    assert_allclose(gp.log_marginal_likelihood(), closed, rtol=1e-10)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_variance_bounds(seed):
+    rng = np.random.default_rng(400 + seed)
+    lat = random_lattice(rng)
+    rows, cols, y = random_data(rng, lat, 60)
+    gp = LatticeGP(lat)
+    rr, cc = all_points(lat)
+    previous = gp.variance(rr, cc)
+    for block in np.array_split(np.arange(60), 5):
+        gp = gp.extend(rows[block], cols[block], y[block])
+        var = gp.variance(rr, cc)
+        assert (var >= 0).all()
+        assert (var <= lat.hyper.signal_var).all()
+        assert (var <= previous + 1e-12).all()  # more data never increases the variance
+        previous = var
+
+
+def test_duplicate_points_revisits(small_lattice):
+    """Measuring one point twice equals one measurement of the mean with half the noise variance."""
+    h = small_lattice.hyper
+    rows, cols = np.array([2, 2, 5]), np.array([3, 3, 7])
+    y = np.array([0.9, 0.5, 0.1])
+    gp = LatticeGP(small_lattice).extend(rows, cols, y)
+    rr, cc = all_points(small_lattice)
+    mean, var = dense_posterior(small_lattice, rows, cols, y)
+    assert_allclose(gp.mean_lattice, mean, rtol=1e-10, atol=1e-12)
+    assert_allclose(gp.variance(rr, cc), var.ravel(), rtol=1e-9, atol=1e-13)
+
+    # the same posterior from the averaged observation with noise_var / 2 at the revisited point
+    train = coords(small_lattice, np.array([2, 5]), np.array([3, 7]))
+    k = dense_kernel(small_lattice, train, train) + np.diag([h.noise_var / 2, h.noise_var])
+    ks = dense_kernel(small_lattice, coords(small_lattice, rr, cc), train)
+    merged = h.mean + ks @ np.linalg.solve(k, np.array([0.7, 0.1]) - h.mean)
+    assert_allclose(gp.mean_lattice.ravel(), merged, rtol=1e-9, atol=1e-12)
+
+    # revisiting again after the fact (a later extend) gives the same model as one shot
+    again = LatticeGP(small_lattice).extend(rows[:2], cols[:2], y[:2]).extend(rows[2:], cols[2:], y[2:])
+    assert_allclose(again.mean_lattice, gp.mean_lattice, rtol=1e-10, atol=1e-12)

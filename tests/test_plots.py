@@ -1,0 +1,93 @@
+"""Every figure writes a non-empty PDF and PNG, reproducibly, and depends on its data."""
+
+import types
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from msgutil import analysis, plots
+
+METHODS = ["action", "always", "ego_reward", "never", "reward"]
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+@pytest.fixture(scope="module")
+def frames():
+    """Small cells and steps frames: 2 sets x 3 seeds, 8 steps, both handshake arms."""
+    rng = np.random.default_rng(0)
+    cells, steps = [], []
+    for qs in ("quartiles", "extrema"):
+        for seed in range(3):
+            for method in METHODS:
+                for hs in ([False] if method == "never" else [False, True]):
+                    sent = np.ones(8, bool) if method == "always" else rng.random(8) < 0.5
+                    sent &= method != "never"
+                    succ = np.where(sent, rng.integers(0, 4, 8), 0)
+                    rmse = 0.05 if method == "always" else float(rng.uniform(0.03, 0.08))
+                    cells.append(dict(method=method, quantile_set=qs, seed=seed, handshake=hs, threshold=1e-4,
+                                      attempted=int(3 * sent.sum()), successful=int(succ.sum()), rmse=rmse))
+                    for step in range(8):
+                        steps.append(dict(method=method, quantile_set=qs, seed=seed, handshake=hs, step=step,
+                                          robot=step % 4, row=0, col=0, utility=1e-4, sent=bool(sent[step]),
+                                          attempted=3 * int(sent[step]), successful=int(succ[step])))
+    return pd.DataFrame(cells), pd.DataFrame(steps)
+
+
+def _field():
+    y, x = np.mgrid[0:30, 0:40]
+    image = np.exp(-((x - 15) ** 2 + (y - 12) ** 2) / 60.0)
+    image[:3, :5] = np.nan
+    return types.SimpleNamespace(image=image, extent_m=(80.0, 60.0), grid_cells=10)
+
+
+def _paths():
+    return {m: [np.array([[1, 1], [1, 2], [2, 2]]) + k for k in range(4)] for m in ("reward", "action")}
+
+
+def _calls(cells, steps):
+    series = analysis.step_series(steps)
+    stats = analysis.handshake_wilcoxon(cells)
+    rng = np.random.default_rng(1)
+    utilities = {"reward": np.r_[rng.lognormal(-8, 1, 200), np.inf, 0.0],
+                 "ego_reward": rng.lognormal(-9, 1, 200)}
+    return {
+        "tradeoff": lambda stem: plots.tradeoff(cells, stem),
+        "cumulative_load": lambda stem: plots.cumulative_load(series, stem),
+        "transmissions_over_time": lambda stem: plots.transmissions_over_time(series, stem),
+        "rmse_boxes": lambda stem: plots.rmse_boxes(cells, stem),
+        "example_paths": lambda stem: plots.example_paths(_field(), _paths(), stem, "Example paths"),
+        "handshake": lambda stem: plots.handshake(cells, stats, stem),
+        "threshold_histogram": lambda stem: plots.threshold_histogram(
+            utilities, {"reward": 2.8e-4, "ego_reward": 8.3e-5}, stem),
+    }
+
+
+@pytest.mark.parametrize("name", [
+    "tradeoff", "cumulative_load", "transmissions_over_time", "rmse_boxes", "example_paths", "handshake",
+    "threshold_histogram"])
+def test_figure_written_and_reproducible(frames, tmp_path, name):
+    call = _calls(*frames)[name]
+    pdf, png = call(tmp_path / "one" / name)
+    pdf2, png2 = call(tmp_path / "two" / name)
+    assert (pdf.suffix, png.suffix) == (".pdf", ".png")
+    assert pdf.read_bytes().startswith(b"%PDF") and png.read_bytes().startswith(PNG_MAGIC)
+    assert pdf.stat().st_size > 1000 and png.stat().st_size > 1000
+    assert png.read_bytes() == png2.read_bytes()
+    assert pdf.read_bytes() == pdf2.read_bytes()
+    assert b"CreationDate" not in pdf.read_bytes()
+
+
+def test_figures_depend_on_data(frames, tmp_path):
+    cells, steps = frames
+    _, png = plots.rmse_boxes(cells, tmp_path / "a")
+    _, png_changed = plots.rmse_boxes(cells.assign(rmse=cells["rmse"] * 2), tmp_path / "b")
+    assert png.read_bytes() != png_changed.read_bytes()
+
+
+def test_handshake_marks_significance(frames, tmp_path):
+    cells, _ = frames
+    stats = analysis.handshake_wilcoxon(cells)
+    _, star = plots.handshake(cells, {**stats, "significant_at_0.05": True}, tmp_path / "star")
+    _, ns = plots.handshake(cells, {**stats, "significant_at_0.05": False}, tmp_path / "ns")
+    assert star.read_bytes() != ns.read_bytes()

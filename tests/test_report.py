@@ -1,0 +1,80 @@
+"""The replication report: paper numbers as data, every claim with a rule-based verdict."""
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from msgutil import analysis, report
+
+REPORTED = Path(__file__).resolve().parents[1] / "paper" / "reported.yaml"
+
+
+@pytest.fixture(scope="module")
+def reported():
+    return yaml.safe_load(REPORTED.read_text())
+
+
+def _stats(p=0.01, direction="handshake lower"):
+    run = {"T": 100.0, "r_plus": 100.0, "r_minus": 935.0, "p": p}
+    return {
+        "n_pairs": 60, "n_zero_differences": 15, "headline": "wilcox", "note": "zeros are Always ties",
+        "median_difference": -0.001, "median_nonzero_difference": -0.002, "direction": direction,
+        "median_difference_by_method": {"action": -0.002, "always": 0.0}, "significant_at_0.05": p <= 0.05,
+        "wilcox": run, "zsplit": {**run, "T": 200.0, "r_plus": 200.0, "r_minus": 1630.0},
+    }
+
+
+def _verdicts(reported, table, stats=None, context=None):
+    claims = report.evaluate_claims(reported, table, stats or _stats(), context or {})
+    return {c["id"]: c["verdict"] for c in claims}
+
+
+def test_reported_yaml_holds_the_paper_numbers(reported):
+    table = report.reported_table(reported)
+    assert list(table.index) == ["Action", "Always", "Ego-reward", "Never", "Reward"]
+    assert table.loc["Action"].tolist() == [66.6, 27.95, 42.5, 38.2, 23.85, 24.32, -1.84]
+    assert table.loc["Reward", "rmse_median_increase_pct"] == 16.03
+    assert table.loc["Always", ["attempted_median_decrease_pct", "rmse_median_increase_pct"]].isna().all()
+    assert reported["handshake_wilcoxon"]["T"] == 1143
+    assert reported["experiment"]["n_experiments"] == 60
+    assert reported["experiment"]["thresholds"] == {"reward": 2.8e-4, "ego_reward": 8.3e-5}
+
+
+def test_paper_table_supports_every_claim_of_the_paper(reported):
+    verdicts = _verdicts(reported, report.reported_table(reported))
+    assert set(verdicts) == set(reported["claims"])
+    assert all(v == "supported" for v in verdicts.values()), verdicts
+
+
+def test_verdicts_follow_the_rules(reported):
+    table = report.reported_table(reported)
+    worse = table.copy()
+    worse.loc["Action", "rmse_median_increase_pct"] = 30.0  # above Ego-reward and Reward
+    worse.loc["Action", "attempted_median_decrease_pct"] = 60.0  # > 0 but far from 42.5; now the largest
+    v = _verdicts(reported, worse)
+    assert v["action_rmse"] == "not supported"
+    assert v["action_load"] == "partly"
+    assert v["reward_tradeoff"] == "not supported"  # Reward neither largest decrease nor largest RMSE
+    worse.loc["Action", "rmse_median_increase_pct"] = 1.0  # > 0 but the smallest of the three
+    assert _verdicts(reported, worse)["action_rmse"] == "partly"
+    assert _verdicts(reported, table, _stats(p=0.2))["handshake"] == "partly"
+    higher = _stats(p=0.01, direction="handshake higher")
+    assert _verdicts(reported, table, higher)["handshake"] == "not supported"
+    assert _verdicts(reported, table, context={"n_robots": 3, "steps": 40})["always_load"] == "not supported"
+    assert _verdicts(reported, table.drop(index="Never"))["never_rmse"] == "not evaluable"
+
+
+def test_report_contains_claims_rules_and_data_statement(reported):
+    table = report.reported_table(reported)
+    context = {"field_source": "synthetic lake scene", "n_cells": 135, "gp_length_scale_m": 12.3456}
+    text = report.build_report(reported, table, _stats(), context)
+    for claim in reported["claims"].values():
+        assert claim in text
+    for rule in report.RULES.values():
+        assert rule in text
+    assert "not public" in text and "synthetic" in text and "not expected to match" in text
+    assert "- gp_length_scale_m: 12.35" in text and "- n_cells: 135" in text
+    assert analysis.table_markdown(table) in text
+    assert "| wilcox | 100 | 100 | 935 | 0.01 |" in text
+    assert text.count("**supported**") == len(reported["claims"])

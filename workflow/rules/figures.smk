@@ -1,0 +1,117 @@
+# Figures: separate from the simulations, so a style change reruns no mission.
+
+
+annotated = report  # the name `report` cannot start a line inside a function here
+
+
+def figure(name, category):
+    """The (pdf, png) outputs of a figure, the PNG annotated for the report."""
+    png = f"{RESULTS}/figures/{name}.png"
+    caption = f"../report/{name}.rst"
+    return [
+        f"{RESULTS}/figures/{name}.pdf",
+        annotated(png, caption=caption, category=category),
+    ]
+
+
+rule figure_tradeoff:
+    input:
+        cells=COLLECTED,
+    output:
+        figure("tradeoff", "Network load"),
+    log:
+        f"{RESULTS}/logs/figures/tradeoff.log",
+    script:
+        "../scripts/figures.py"
+
+
+rule figure_cumulative_load:
+    input:
+        steps=COLLECTED_STEPS,
+    output:
+        figure("cumulative_load", "Network load"),
+    log:
+        f"{RESULTS}/logs/figures/cumulative_load.log",
+    script:
+        "../scripts/figures.py"
+
+
+rule figure_transmissions:
+    input:
+        steps=COLLECTED_STEPS,
+    output:
+        figure("transmissions", "Network load"),
+    log:
+        f"{RESULTS}/logs/figures/transmissions.log",
+    script:
+        "../scripts/figures.py"
+
+
+rule figure_rmse:
+    input:
+        cells=COLLECTED,
+    output:
+        figure("rmse", "Estimation error"),
+    log:
+        f"{RESULTS}/logs/figures/rmse.log",
+    script:
+        "../scripts/figures.py"
+
+
+rule figure_example_paths:
+    input:
+        field=FIELD,
+        cells=EXAMPLE_JSON,
+    output:
+        figure("example_paths", "Paths"),
+    log:
+        f"{RESULTS}/logs/figures/example_paths.log",
+    params:
+        example=EXAMPLE,
+    script:
+        "../scripts/figures.py"
+
+
+rule figure_handshake:
+    input:
+        cells=COLLECTED,
+        stats=STATS,
+    output:
+        figure("handshake", "Handshake"),
+    log:
+        f"{RESULTS}/logs/figures/handshake.log",
+    script:
+        "../scripts/figures.py"
+
+
+rule figure_thresholds:
+    input:
+        utilities=UTILITIES,
+        thresholds=THRESHOLDS,
+    output:
+        figure("thresholds", "Calibration"),
+    log:
+        f"{RESULTS}/logs/figures/thresholds.log",
+    script:
+        "../scripts/figures.py"
+
+
+rule rulegraph_dot:
+    output:
+        f"{RESULTS}/figures/rulegraph.dot",
+    log:
+        f"{RESULTS}/logs/figures/rulegraph_dot.log",
+    shell:
+        "snakemake --snakefile {workflow.main_snakefile} --rulegraph --nolock "
+        "--quiet all > {output} 2> {log}"
+
+
+rule figure_rulegraph:
+    input:
+        dot=f"{RESULTS}/figures/rulegraph.dot",
+    output:
+        figure("rulegraph", "Workflow"),
+    log:
+        f"{RESULTS}/logs/figures/rulegraph.log",
+    script:
+        "../scripts/figures.py"

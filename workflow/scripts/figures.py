@@ -1,0 +1,10 @@
+"""rules figure_*: one figure (PDF and PNG) named after the rule."""
+
+from pathlib import Path
+
+from msgutil import pipeline
+
+name = snakemake.rule.removeprefix("figure_")
+stem = Path(snakemake.output[0]).with_suffix("")
+with pipeline.job(snakemake.log[0], snakemake.config["compute"]["blas_threads"]):
+    pipeline.figure(name, snakemake.input, stem, snakemake.params.get("example"))

@@ -1,0 +1,6 @@
+"""rule table: Table I (CSV, Markdown, LaTeX)."""
+
+from msgutil import pipeline
+
+with pipeline.job(snakemake.log[0], snakemake.config["compute"]["blas_threads"]):
+    pipeline.table(snakemake.input.cells, *snakemake.output)
