@@ -10,15 +10,9 @@ from rasterio.crs import CRS
 from rasterio.transform import Affine
 
 from msgutil import config
-from msgutil.field import (
-    Field,
-    RasterError,
-    build_field,
-    discretise,
-    normalise,
-    quicklook,
-    read_band,
-)
+from msgutil.field import Field, RasterError, discretise
+from msgutil.plots import quicklook
+from msgutil.raster import build_field, normalise, read_band
 
 ROOT = Path(__file__).resolve().parents[1]
 JASPER = ROOT.parent / "shared" / "data" / "jasper_ridge"

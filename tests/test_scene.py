@@ -5,7 +5,7 @@ import pytest
 import rasterio
 from scipy.stats import skew
 
-from msgutil.field import build_field, read_band
+from msgutil.raster import build_field, read_band
 from msgutil.scene import NODATA, make_scene, noise_sd
 
 # The schema's scene defaults (config/config.yaml).

@@ -24,6 +24,8 @@ import numpy as np
 import pandas as pd
 import scipy.stats
 
+from msgutil.experiment import CELL_KEYS, read_json
+
 METHODS = ("action", "always", "ego_reward", "never", "reward")
 DISPLAY_NAMES = {
     "action": "Action",
@@ -306,3 +308,25 @@ def step_series(steps: pd.DataFrame) -> pd.DataFrame:
         .reset_index()
     )
     return _sort_by_method(series, ["step"])
+
+
+def collect(json_paths, steps_paths) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(cells, steps): one row per cell and one row per (cell, step), in the given order."""
+    summaries = [read_json(p) for p in json_paths]
+    cells_df = pd.DataFrame(
+        {
+            "method": [s["method"] for s in summaries],
+            "quantile_set": [s["quantile_set"] for s in summaries],
+            "seed": [s["seed"] for s in summaries],
+            "handshake": [s["handshake"] for s in summaries],
+            "threshold": [s["threshold"] for s in summaries],
+            "attempted": [s["attempted"] for s in summaries],
+            "successful": [s["successful"] for s in summaries],
+            "rmse": [s["rmse"] for s in summaries],
+        }
+    )
+    frames = []
+    for summary, path in zip(summaries, steps_paths):
+        frame = pd.read_csv(path, keep_default_na=False, na_values=["", "nan", "NaN"], dtype={"reached": str})
+        frames.append(frame.assign(**{key: summary[key] for key in CELL_KEYS})[CELL_KEYS + list(frame.columns)])
+    return cells_df, pd.concat(frames, ignore_index=True)

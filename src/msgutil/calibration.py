@@ -17,8 +17,8 @@ from msgutil.field import Field
 from msgutil.gp import Hyper, Lattice
 from msgutil.mission import MissionSpec, grid_of, run_mission
 from msgutil.streams import stream
+from msgutil.utility import THRESHOLD_NAMES
 
-CALIBRATED_UTILITIES = ("reward", "ego_reward")
 
 
 def pilot_survey(field: Field, noise_sd: float, seeds, n_cells: int):
@@ -79,11 +79,11 @@ def calibration_utilities(field: Field, hyper: Hyper, spec: MissionSpec, quantil
     One Always mission per (quantile set, calibration seed). Returns
     {utility name: (m,) array}.
     """
-    observed = {name: [] for name in CALIBRATED_UTILITIES}
+    observed = {name: [] for name in THRESHOLD_NAMES}
     for quantiles in quantile_sets.values():
         for seed in seeds:
-            result = run_mission(field, hyper, spec, "always", quantiles, seed, record=CALIBRATED_UTILITIES)
-            for name in CALIBRATED_UTILITIES:
+            result = run_mission(field, hyper, spec, "always", quantiles, seed, record=THRESHOLD_NAMES)
+            for name in THRESHOLD_NAMES:
                 observed[name].extend(step[f"U_{name}"] for step in result.steps)
     return {name: _finite(values) for name, values in observed.items()}
 

@@ -12,7 +12,6 @@ from threadpoolctl import threadpool_limits
 from msgutil import config as config_mod
 from msgutil import experiment
 from msgutil.field import Field
-from msgutil.pipeline import read_thresholds
 from msgutil.utility import UTILITIES, threshold_for
 
 DEFAULT_CONFIG = "config/config.yaml"
@@ -32,7 +31,7 @@ def _threshold(args, config):
     if args.method in ("always", "never"):
         return threshold_for(args.method, {})
     if Path(args.thresholds).exists():
-        return threshold_for(args.method, read_thresholds(args.thresholds))
+        return threshold_for(args.method, experiment.read_thresholds(args.thresholds))
     if config["thresholds"]["source"] == "fixed":
         return threshold_for(args.method, config["thresholds"])
     raise SystemExit(

@@ -1,24 +1,24 @@
 """The experiment: every method x quantile set x seed cell, with and without handshake.
 
 Also the file formats that connect the pipeline's stages: calibrated GP
-hyperparameters and thresholds (YAML), one JSON summary plus one CSV step log
-per cell, and the collected tables (Parquet).
+hyperparameters and thresholds (YAML) and one JSON summary plus one CSV step
+log per cell (``msgutil.analysis.collect`` gathers them into tables).
 """
 
 from __future__ import annotations
 
+import csv
 import json
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import yaml
 
 from msgutil.field import Field
 from msgutil.gp import Hyper
 from msgutil.mission import MissionResult, MissionSpec, run_mission
-from msgutil.utility import threshold_for
+from msgutil.utility import THRESHOLD_NAMES, threshold_for
 
 CELL_KEYS = ["method", "quantile_set", "seed", "handshake"]
 HANDSHAKE_DIR = {False: "no_handshake", True: "handshake"}
@@ -64,6 +64,12 @@ def read_hyper(path) -> Hyper:
     return Hyper(data["length_scale_m"], data["signal_var"], data["mean"], data["noise_var"])
 
 
+def read_thresholds(path) -> dict:
+    """{'reward': T_rw, 'ego_reward': T_ego} from a thresholds.yaml."""
+    data = read_yaml(path)
+    return {name: data[name] for name in THRESHOLD_NAMES}
+
+
 def run_mission_for(config: dict, field: Field, hyper: Hyper, threshold: float, cell: Cell) -> MissionResult:
     """Simulate one cell with the given hyperparameters and message threshold T."""
     quantiles = config["experiment"]["quantile_sets"][cell.quantile_set]
@@ -78,33 +84,28 @@ def run_cell(config: dict, field: Field, hyper: Hyper, thresholds: dict, cell: C
     return run_mission_for(config, field, hyper, threshold_for(cell.method, thresholds), cell)
 
 
+def simulate(config: dict, field_npz, gp_yaml, thresholds_yaml, cell: Cell, out_json, out_steps) -> MissionResult:
+    """The pipeline's simulate stage: run one cell from the calibration files and write it."""
+    result = run_cell(config, Field.load(field_npz), read_hyper(gp_yaml), read_thresholds(thresholds_yaml), cell)
+    write_cell(result, out_json, out_steps)
+    return result
+
+
 def write_cell(result: MissionResult, json_path, steps_path) -> None:
     """The summary as JSON and the step log as CSV (both byte-stable)."""
     write_json(result.summary, json_path)
     Path(steps_path).parent.mkdir(parents=True, exist_ok=True)
-    pd.DataFrame(result.steps).to_csv(steps_path, index=False, float_format="%.17g")
+    with open(steps_path, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(result.steps[0]), lineterminator="\n")
+        writer.writeheader()
+        writer.writerows({k: _csv_value(v) for k, v in step.items()} for step in result.steps)
 
 
-def collect(json_paths, steps_paths) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """(cells, steps): one row per cell and one row per (cell, step), in the given order."""
-    summaries = [read_json(p) for p in json_paths]
-    cells_df = pd.DataFrame(
-        {
-            "method": [s["method"] for s in summaries],
-            "quantile_set": [s["quantile_set"] for s in summaries],
-            "seed": [s["seed"] for s in summaries],
-            "handshake": [s["handshake"] for s in summaries],
-            "threshold": [s["threshold"] for s in summaries],
-            "attempted": [s["attempted"] for s in summaries],
-            "successful": [s["successful"] for s in summaries],
-            "rmse": [s["rmse"] for s in summaries],
-        }
-    )
-    frames = []
-    for summary, path in zip(summaries, steps_paths):
-        frame = pd.read_csv(path, keep_default_na=False, na_values=["", "nan", "NaN"], dtype={"reached": str})
-        frames.append(frame.assign(**{key: summary[key] for key in CELL_KEYS})[CELL_KEYS + list(frame.columns)])
-    return cells_df, pd.concat(frames, ignore_index=True)
+def _csv_value(value):
+    """Floats in shortest round-trip form (repr), everything else as str() would."""
+    if isinstance(value, (float, np.floating)):
+        return repr(float(value))
+    return value.item() if isinstance(value, np.generic) else value
 
 
 def _plain(obj):

@@ -21,7 +21,7 @@ from msgutil.network import delivered, p_estimated
 from msgutil.objective import Objective
 from msgutil.planner import Grid, plan
 from msgutil.streams import stream
-from msgutil.utility import Context, Message, Teammate, decide, expected_utility, get_utility
+from msgutil.utility import Context, Message, Teammate, decide, expected_utility, get_utility, threshold_for
 
 MAX_LAUNCH_DRAWS = 10_000
 
@@ -126,7 +126,7 @@ def run_mission(
     quantiles,
     seed: int,
     handshake: bool = False,
-    threshold: float = 0.0,
+    threshold: float | None = None,
     record: tuple[str, ...] = (),
     *,
     gp_class=LatticeGP,
@@ -136,7 +136,8 @@ def run_mission(
 ) -> MissionResult:
     """Simulate one cell.
 
-    method: utility deciding the broadcasts; record: further utilities whose
+    method: utility deciding the broadcasts against threshold T (None: the
+    baselines' own, 0 for Always and inf for Never; required otherwise); record: further utilities whose
     expected value U_<name> is logged at every step without affecting decisions
     (calibration). Each step dict holds step, robot, row, col, u_<j> per
     teammate (NaN for the robot itself), utility (U), sent, attempted,
@@ -149,6 +150,8 @@ def run_mission(
     """
     lookup = get_utility if utilities is None else utilities.__getitem__
     utility = lookup(method)
+    if threshold is None:
+        threshold = threshold_for(method, {})
     recorded = {name: lookup(name) for name in record}
     lattice = Lattice(field.x_m, field.y_m, hyper)
     grid = grid_of(field)

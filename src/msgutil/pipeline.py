@@ -1,22 +1,22 @@
 """The pipeline's stages as functions of (config, input paths, output paths).
 
-Snakemake's scripts and the ``msgutil`` command line both call these, so a
-stage behaves the same whether it runs in the DAG or by hand.
+Snakemake's scripts call these (the simulate stage is ``experiment.simulate``,
+kept apart so the 135 cell jobs import no plotting or statistics code).
 """
 
 from __future__ import annotations
 
-from contextlib import contextmanager, redirect_stderr, redirect_stdout
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from threadpoolctl import threadpool_limits
 
 from msgutil import analysis, calibration, experiment, plots, report
-from msgutil.field import Field, build_field, quicklook
+from msgutil.field import Field
 from msgutil.mission import MissionSpec
+from msgutil.raster import build_field
 from msgutil.scene import make_scene
+from msgutil.utility import THRESHOLD_NAMES
 
 DEFAULT_SCENE = "results/scene/synthetic_lake.tif"
 
@@ -38,34 +38,33 @@ def field(config: dict, raster, out_npz, out_png) -> None:
     built = build_field({**config["field"], "raster": str(raster)})
     Path(out_npz).parent.mkdir(parents=True, exist_ok=True)
     built.save(out_npz)
-    quicklook(built, out_png)
+    plots.quicklook(built, out_png)
 
 
 def fit_gp(config: dict, field_npz, out_yaml) -> None:
     """GP hyperparameters: the pilot-survey fit (gp.source: fit) or the config's fixed values."""
     fld = Field.load(field_npz)
     noise_sd = config["sensor"]["noise_sd"]
-    init = experiment.hyper_from_config(config)
+    hyper = experiment.hyper_from_config(config)
     record = {"source": config["gp"]["source"]}
-    hyper = init
     if config["gp"]["source"] == "fit":
         seeds = config["experiment"]["calibration_seeds"]
         rows, cols, y = calibration.pilot_survey(fld, noise_sd, seeds, config["gp"]["pilot_cells"])
-        hyper, lml = calibration.fit_hyper(fld, rows, cols, y, noise_sd**2, init, config["gp"]["length_scale_bounds_m"])
-        record.update(
-            {"log_marginal_likelihood": lml, "pilot_points": int(len(y)), "calibration_seeds": list(seeds)}
-        )
-    record.update(vars(hyper))
-    experiment.write_yaml(record, out_yaml)
+        bounds = config["gp"]["length_scale_bounds_m"]
+        hyper, lml = calibration.fit_hyper(fld, rows, cols, y, noise_sd**2, hyper, bounds)
+        record |= {"log_marginal_likelihood": lml, "pilot_points": int(len(y)), "calibration_seeds": list(seeds)}
+    experiment.write_yaml(record | vars(hyper), out_yaml)
 
 
 def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None:
     """Thresholds at the configured percentile of the utilities observed with every message sent."""
-    fld = Field.load(field_npz)
-    hyper = experiment.read_hyper(gp_yaml)
     exp, th = config["experiment"], config["thresholds"]
     observed = calibration.calibration_utilities(
-        fld, hyper, MissionSpec.from_config(config), exp["quantile_sets"], exp["calibration_seeds"]
+        Field.load(field_npz),
+        experiment.read_hyper(gp_yaml),
+        MissionSpec.from_config(config),
+        exp["quantile_sets"],
+        exp["calibration_seeds"],
     )
     calibrated = calibration.thresholds_from(observed, th["percentile"])
     chosen = calibrated if th["source"] == "calibrate" else {name: th[name] for name in calibrated}
@@ -74,29 +73,12 @@ def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None
         "percentile": th["percentile"],
         "calibrated": calibrated,
         "observed_count": {name: int(len(v)) for name, v in observed.items()},
-        **chosen,
     }
-    experiment.write_yaml(record, out_yaml)
+    experiment.write_yaml(record | chosen, out_yaml)
     frame = pd.concat(
         [pd.DataFrame({"utility": name, "value": values}) for name, values in observed.items()], ignore_index=True
     )
-    Path(out_utilities).parent.mkdir(parents=True, exist_ok=True)
     frame.to_csv(out_utilities, index=False, float_format="%.17g")
-
-
-def read_thresholds(path) -> dict:
-    """{'reward': T_rw, 'ego_reward': T_ego} from a thresholds.yaml."""
-    data = experiment.read_yaml(path)
-    return {name: data[name] for name in calibration.CALIBRATED_UTILITIES}
-
-
-def simulate(config: dict, field_npz, gp_yaml, thresholds_yaml, cell: experiment.Cell, out_json, out_steps):
-    """Run one cell and write its summary and step log; returns the MissionResult."""
-    result = experiment.run_cell(
-        config, Field.load(field_npz), experiment.read_hyper(gp_yaml), read_thresholds(thresholds_yaml), cell
-    )
-    experiment.write_cell(result, out_json, out_steps)
-    return result
 
 
 def read_utilities(path) -> dict:
@@ -114,18 +96,9 @@ def example_paths(json_paths) -> dict:
     return out
 
 
-@contextmanager
-def job(log_path, blas_threads: int = 1):
-    """Run a pipeline job: stdout and stderr go to its log, BLAS is pinned to blas_threads."""
-    Path(log_path).parent.mkdir(parents=True, exist_ok=True)
-    with open(log_path, "w") as log, redirect_stdout(log), redirect_stderr(log):
-        with threadpool_limits(blas_threads):
-            yield
-
-
 def collect(json_paths, steps_paths, out_cells, out_steps) -> None:
-    """Collect every cell into Parquet tables (see ``experiment.collect``)."""
-    cells_df, steps_df = experiment.collect(json_paths, steps_paths)
+    """Collect every cell into Parquet tables (see ``analysis.collect``)."""
+    cells_df, steps_df = analysis.collect(json_paths, steps_paths)
     Path(out_cells).parent.mkdir(parents=True, exist_ok=True)
     cells_df.to_parquet(out_cells, index=False)
     steps_df.to_parquet(out_steps, index=False)
@@ -155,7 +128,8 @@ def figure(name: str, inputs, stem, example: dict | None = None) -> None:
     elif name == "handshake":
         plots.handshake(pd.read_parquet(inputs.cells), experiment.read_json(inputs.stats), stem)
     elif name == "thresholds":
-        plots.threshold_histogram(read_utilities(inputs.utilities), read_thresholds(inputs.thresholds), stem)
+        thresholds = experiment.read_thresholds(inputs.thresholds)
+        plots.threshold_histogram(read_utilities(inputs.utilities), thresholds, stem)
     elif name == "rulegraph":
         plots.rulegraph(Path(inputs.dot).read_text(), stem)
     else:
@@ -167,17 +141,17 @@ def replication_report(config: dict, inputs, raster, out_md) -> None:
     cells = pd.read_parquet(inputs.cells)
     hyper = experiment.read_yaml(inputs.gp)
     thresholds = experiment.read_yaml(inputs.thresholds)
+    mission = config["mission"]
     context = {
         "field_source": str(raster),
         "n_cells": int(len(cells)),
-        "n_robots": config["mission"]["n_robots"],
-        "steps": config["mission"]["n_robots"] * config["mission"]["budget"],
+        "n_robots": mission["n_robots"],
+        "steps": mission["n_robots"] * mission["budget"],
         "gp_hyperparameters": {k: hyper[k] for k in ("length_scale_m", "signal_var", "mean", "noise_var")},
         "gp_source": hyper["source"],
-        "thresholds": {name: thresholds[name] for name in calibration.CALIBRATED_UTILITIES},
+        "thresholds": {name: thresholds[name] for name in THRESHOLD_NAMES},
         "thresholds_source": thresholds["source"],
     }
-    text = report.build_report(
-        experiment.read_yaml(inputs.reported), analysis.table_one(cells), experiment.read_json(inputs.stats), context
-    )
-    Path(out_md).write_text(text)
+    reported = experiment.read_yaml(inputs.reported)
+    stats_ = experiment.read_json(inputs.stats)
+    Path(out_md).write_text(report.build_report(reported, analysis.table_one(cells), stats_, context))

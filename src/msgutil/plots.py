@@ -19,6 +19,7 @@ import seaborn as sns
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
+from msgutil.field import Field
 from msgutil.analysis import (
     DISPLAY_NAMES,
     handshake_pairs,
@@ -300,3 +301,28 @@ def rulegraph(dot_text: str, stem) -> tuple[Path, Path]:
         ax.set_ylim(-len(layers) + 0.5, 0.5)
         ax.set_axis_off()
         return _save(fig, stem)
+
+
+def quicklook(field: Field, path: str | Path) -> None:
+    """Write a PNG: the normalised band (left) and the G x G cell means (right), in metres."""
+    g, k = field.grid_cells, field.footprint
+    cell_mean = field.values.reshape(g, k, g, k).mean(axis=(1, 3))
+    width, height = field.extent_m
+    extent = (0, width, height, 0)  # row 0 at the top, y grows downwards
+    fig = Figure(figsize=(11, 4.5), layout="constrained")
+    axes = fig.subplots(1, 2)
+    panels = [
+        (field.image, f"normalised band ({field.image.shape[0]} x {field.image.shape[1]} px)"),
+        (np.ma.masked_invalid(cell_mean), f"cell means ({g} x {g}, invalid cells blank)"),
+    ]
+    for ax, (data, title) in zip(axes, panels):
+        im = ax.imshow(data, extent=extent, vmin=0, vmax=1, cmap="viridis", interpolation="nearest")
+        ax.set(title=title, xlabel="x (m)", ylabel="y (m)")
+        fig.colorbar(im, ax=ax, shrink=0.85)
+    band = (
+        f"{field.band_nm:.2f} nm (band {field.band_index})"
+        if field.band_nm is not None
+        else f"band {field.band_index}"
+    )
+    fig.suptitle(f"{band} — {Path(field.source).name}")
+    fig.savefig(path, dpi=110)

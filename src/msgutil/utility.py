@@ -100,6 +100,7 @@ UTILITIES = {
 
 # Which calibrated threshold each method compares against (paper: T_rw for Reward and Action).
 THRESHOLD_OF = {"action": "reward", "reward": "reward", "ego_reward": "ego_reward"}
+THRESHOLD_NAMES = ("reward", "ego_reward")
 
 
 def get_utility(name: str):
@@ -116,7 +117,10 @@ def threshold_for(method: str, thresholds: dict) -> float:
         return 0.0
     if method == "never":
         return math.inf
-    return float(thresholds[THRESHOLD_OF[get_utility(method).__name__]])
+    name = THRESHOLD_OF[get_utility(method).__name__]
+    if name not in thresholds:
+        raise ValueError(f"method {method!r} needs the {name!r} threshold; none was given")
+    return float(thresholds[name])
 
 
 def expected_utility(utilities: np.ndarray, p_est: np.ndarray) -> float:

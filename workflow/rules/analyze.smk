@@ -10,6 +10,8 @@ rule table:
         tex=TABLES[2],
     log:
         f"{RESULTS}/logs/table.log",
+    conda:
+        ENV
     script:
         "../scripts/table.py"
 
@@ -21,5 +23,7 @@ rule stats:
         report(STATS, caption="../report/stats.rst", category="Handshake"),
     log:
         f"{RESULTS}/logs/stats.log",
+    conda:
+        ENV
     script:
         "../scripts/stats.py"

@@ -8,6 +8,8 @@ rule fit_gp:
         GP,
     log:
         f"{RESULTS}/logs/fit_gp.log",
+    conda:
+        ENV
     params:
         gp=config["gp"],
         sensor=config["sensor"],
@@ -25,6 +27,8 @@ rule calibrate:
         utilities=UTILITIES,
     log:
         f"{RESULTS}/logs/calibrate.log",
+    conda:
+        ENV
     params:
         mission=MISSION_CONFIG,
         seeds=config["experiment"]["calibration_seeds"],

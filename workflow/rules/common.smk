@@ -19,6 +19,7 @@ config.update(_validated)
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ[_var] = str(config["compute"]["blas_threads"])
 
+ENV = "../envs/msgutil.yaml"
 RESULTS = "results"
 RASTER = raster_path(config)
 FIELD = f"{RESULTS}/field/field.npz"
@@ -61,3 +62,16 @@ def mission_params(wildcards):
     """The configuration a cell depends on (changing anything else reruns no cell)."""
     quantiles = config["experiment"]["quantile_sets"][wildcards.quantile_set]
     return MISSION_CONFIG | {"quantiles": quantiles}
+
+
+annotated = report  # the name `report` cannot start a line inside a function here
+
+
+def figure(name, category):
+    """The (pdf, png) outputs of a figure, the PNG annotated for the report."""
+    png = f"{RESULTS}/figures/{name}.png"
+    caption = f"../report/{name}.rst"
+    return [
+        f"{RESULTS}/figures/{name}.pdf",
+        annotated(png, caption=caption, category=category),
+    ]

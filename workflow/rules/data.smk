@@ -6,6 +6,8 @@ rule scene:
         DEFAULT_SCENE,
     log:
         f"{RESULTS}/logs/scene.log",
+    conda:
+        ENV
     params:
         scene=config["scene"],
     script:
@@ -20,6 +22,8 @@ rule field:
         png=report(FIELD_PNG, caption="../report/field.rst", category="Field"),
     log:
         f"{RESULTS}/logs/field.log",
+    conda:
+        ENV
     params:
         field=config["field"],
     script:

@@ -1,19 +1,6 @@
 # Figures: separate from the simulations, so a style change reruns no mission.
 
 
-annotated = report  # the name `report` cannot start a line inside a function here
-
-
-def figure(name, category):
-    """The (pdf, png) outputs of a figure, the PNG annotated for the report."""
-    png = f"{RESULTS}/figures/{name}.png"
-    caption = f"../report/{name}.rst"
-    return [
-        f"{RESULTS}/figures/{name}.pdf",
-        annotated(png, caption=caption, category=category),
-    ]
-
-
 rule figure_tradeoff:
     input:
         cells=COLLECTED,
@@ -21,6 +8,8 @@ rule figure_tradeoff:
         figure("tradeoff", "Network load"),
     log:
         f"{RESULTS}/logs/figures/tradeoff.log",
+    conda:
+        ENV
     script:
         "../scripts/figures.py"
 
@@ -32,6 +21,8 @@ rule figure_cumulative_load:
         figure("cumulative_load", "Network load"),
     log:
         f"{RESULTS}/logs/figures/cumulative_load.log",
+    conda:
+        ENV
     script:
         "../scripts/figures.py"
 
@@ -43,6 +34,8 @@ rule figure_transmissions:
         figure("transmissions", "Network load"),
     log:
         f"{RESULTS}/logs/figures/transmissions.log",
+    conda:
+        ENV
     script:
         "../scripts/figures.py"
 
@@ -54,6 +47,8 @@ rule figure_rmse:
         figure("rmse", "Estimation error"),
     log:
         f"{RESULTS}/logs/figures/rmse.log",
+    conda:
+        ENV
     script:
         "../scripts/figures.py"
 
@@ -66,6 +61,8 @@ rule figure_example_paths:
         figure("example_paths", "Paths"),
     log:
         f"{RESULTS}/logs/figures/example_paths.log",
+    conda:
+        ENV
     params:
         example=EXAMPLE,
     script:
@@ -80,6 +77,8 @@ rule figure_handshake:
         figure("handshake", "Handshake"),
     log:
         f"{RESULTS}/logs/figures/handshake.log",
+    conda:
+        ENV
     script:
         "../scripts/figures.py"
 
@@ -92,6 +91,8 @@ rule figure_thresholds:
         figure("thresholds", "Calibration"),
     log:
         f"{RESULTS}/logs/figures/thresholds.log",
+    conda:
+        ENV
     script:
         "../scripts/figures.py"
 
@@ -101,8 +102,12 @@ rule rulegraph_dot:
         f"{RESULTS}/figures/rulegraph.dot",
     log:
         f"{RESULTS}/logs/figures/rulegraph_dot.log",
+    conda:
+        ENV
+    params:
+        snakefile=workflow.main_snakefile,
     shell:
-        "snakemake --snakefile {workflow.main_snakefile} --rulegraph --nolock "
+        "snakemake --snakefile {params.snakefile} --rulegraph --nolock "
         "--quiet all > {output} 2> {log}"
 
 
@@ -113,5 +118,7 @@ rule figure_rulegraph:
         figure("rulegraph", "Workflow"),
     log:
         f"{RESULTS}/logs/figures/rulegraph.log",
+    conda:
+        ENV
     script:
         "../scripts/figures.py"

@@ -13,6 +13,8 @@ rule replication_report:
         report(REPORT, caption="../report/replication.rst", category="Replication"),
     log:
         f"{RESULTS}/logs/replication_report.log",
+    conda:
+        ENV
     params:
         raster=RASTER,
     script:

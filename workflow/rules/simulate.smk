@@ -19,6 +19,8 @@ rule simulate:
         steps=f"{RESULTS}/cells/{{quantile_set}}/{{method}}/{{handshake}}/seed{{seed}}.steps.csv",
     log:
         f"{RESULTS}/logs/cells/{{quantile_set}}/{{method}}/{{handshake}}/seed{{seed}}.log",
+    conda:
+        ENV
     params:
         mission=mission_params,
     script:
@@ -34,5 +36,7 @@ rule collect:
         steps=COLLECTED_STEPS,
     log:
         f"{RESULTS}/logs/collect.log",
+    conda:
+        ENV
     script:
         "../scripts/collect.py"

@@ -1,6 +1,7 @@
 """rule collect: all cells into one table of cells and one of steps."""
 
 from msgutil import pipeline
+from msgutil.jobs import job
 
-with pipeline.job(snakemake.log[0], snakemake.config["compute"]["blas_threads"]):
+with job(snakemake.log[0], snakemake.config["compute"]["blas_threads"]):
     pipeline.collect(snakemake.input.json, snakemake.input.steps, snakemake.output.cells, snakemake.output.steps)

@@ -3,8 +3,9 @@
 from pathlib import Path
 
 from msgutil import pipeline
+from msgutil.jobs import job
 
 name = snakemake.rule.removeprefix("figure_")
 stem = Path(snakemake.output[0]).with_suffix("")
-with pipeline.job(snakemake.log[0], snakemake.config["compute"]["blas_threads"]):
+with job(snakemake.log[0], snakemake.config["compute"]["blas_threads"]):
     pipeline.figure(name, snakemake.input, stem, snakemake.params.get("example"))

@@ -1,6 +1,7 @@
 """rule stats: the handshake Wilcoxon signed-rank test."""
 
 from msgutil import pipeline
+from msgutil.jobs import job
 
-with pipeline.job(snakemake.log[0], snakemake.config["compute"]["blas_threads"]):
+with job(snakemake.log[0], snakemake.config["compute"]["blas_threads"]):
     pipeline.stats(snakemake.input.cells, snakemake.output[0])

@@ -1,6 +1,7 @@
 """rule table: Table I (CSV, Markdown, LaTeX)."""
 
 from msgutil import pipeline
+from msgutil.jobs import job
 
-with pipeline.job(snakemake.log[0], snakemake.config["compute"]["blas_threads"]):
+with job(snakemake.log[0], snakemake.config["compute"]["blas_threads"]):
     pipeline.table(snakemake.input.cells, *snakemake.output)
