@@ -78,3 +78,12 @@ def test_report_contains_claims_rules_and_data_statement(reported):
     assert analysis.table_markdown(table) in text
     assert "| wilcox | 100 | 100 | 935 | 0.01 |" in text
     assert text.count("**supported**") == len(reported["claims"])
+
+
+def test_undefined_wilcoxon_is_not_evaluable_and_printed_as_na(reported):
+    """All paired differences zero: scipy's p is NaN, stored as JSON null."""
+    stats = _stats(direction="no difference")
+    stats["wilcox"] = {"T": 0.0, "r_plus": 0.0, "r_minus": 0.0, "p": None}
+    table = report.reported_table(reported)
+    assert _verdicts(reported, table, stats)["handshake"] == report.NOT_EVALUABLE
+    assert "| wilcox | 0 | 0 | 0 | n/a |" in report.build_report(reported, table, stats, {})

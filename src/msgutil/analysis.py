@@ -286,6 +286,13 @@ def _json_ready(obj):
     return obj
 
 
+def format_number(value, spec: str = "g") -> str:
+    """``format(value, spec)``, or "n/a" for an undefined statistic (None or NaN, JSON null)."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "n/a"
+    return format(value, spec)
+
+
 def write_json(obj, path) -> None:
     """Write ``obj`` as byte-stable JSON: sorted keys, rounded floats, NaN/inf as null."""
     text = json.dumps(_json_ready(obj), sort_keys=True, indent=2, allow_nan=False)

@@ -75,6 +75,11 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--out", default="results/cli")
     sim.add_argument("--json", action="store_true", help="print the summary as JSON")
     sim.set_defaults(func=simulate)
+    from msgutil import bench as bench_mod  # noqa: PLC0415 - keeps the bench code out of `simulate`
+
+    bench = sub.add_parser("bench", help="time the simulator; writes results/bench/bench.json and a summary")
+    bench_mod.add_arguments(bench)
+    bench.set_defaults(func=bench_mod.command)
     return parser
 
 

@@ -21,6 +21,7 @@ from matplotlib.lines import Line2D
 
 from msgutil.field import Field
 from msgutil.analysis import (
+    format_number,
     DISPLAY_NAMES,
     handshake_pairs,
     method_order,
@@ -224,8 +225,8 @@ def handshake(cells: pd.DataFrame, stats: dict, stem) -> tuple[Path, Path]:
         mark = "*" if stats["significant_at_0.05"] else "n.s."
         ax.text(0.5, bar + 0.01 * span, mark, ha="center", va="bottom", fontsize="large")
         ax.set_ylim(top=bar + 0.25 * span)
-        ax.text(0.5, 0.97, f"One-sided Wilcoxon ({stats['headline']}): T = {headline['T']:g}, "
-                f"p = {headline['p']:.3g}, n = {stats['n_pairs']}",
+        ax.text(0.5, 0.97, f"One-sided Wilcoxon ({stats['headline']}): T = {format_number(headline['T'])}, "
+                f"p = {format_number(headline['p'], '.3g')}, n = {stats['n_pairs']}",
                 transform=ax.transAxes, ha="center", va="top", fontsize="small")
         ax.set_xticks([0, 1], ["No handshake", "Oracle handshake"])
         ax.set_xlim(-0.5, 1.5)

@@ -14,7 +14,7 @@ import math
 
 import pandas as pd
 
-from msgutil.analysis import TABLE_COLUMNS, table_markdown
+from msgutil.analysis import TABLE_COLUMNS, format_number, table_markdown
 
 SUPPORTED, PARTLY, NOT_SUPPORTED, NOT_EVALUABLE = "supported", "partly", "not supported", "not evaluable"
 PROPOSED = ("Action", "Ego-reward", "Reward")
@@ -156,11 +156,13 @@ def evaluate_claims(reported: dict, table: pd.DataFrame, stats: dict, context: d
     )
 
     headline = stats.get(stats.get("headline", ""), {})
-    p, lower = headline.get("p", math.nan), stats.get("direction") == "handshake lower"
+    p = headline.get("p")
+    p = math.nan if p is None else p
+    lower = stats.get("direction") == "handshake lower"
     hs = reported["handshake_wilcoxon"]
     results["handshake"] = (
         f"T = {hs['T']}, p <= {hs['p_max']}",
-        f"T = {headline.get('T', math.nan):g}, p = {p:.3g} ({stats.get('headline')}), "
+        f"T = {format_number(headline.get('T'))}, p = {format_number(p, '.3g')} ({stats.get('headline')}), "
         f"{stats.get('direction')}",
         NOT_EVALUABLE if math.isnan(p) else
         (SUPPORTED if lower and p <= 0.05 else PARTLY if lower else NOT_SUPPORTED),
@@ -203,7 +205,8 @@ def _wilcoxon_section(reported: dict, stats: dict) -> list[str]:
     ]
     for zero_method in ("wilcox", "zsplit"):
         r = stats[zero_method]
-        lines.append(f"| {zero_method} | {r['T']:g} | {r['r_plus']:g} | {r['r_minus']:g} | {r['p']:.4g} |")
+        cells = [format_number(r[key]) for key in ("T", "r_plus", "r_minus")] + [format_number(r["p"], ".4g")]
+        lines.append(f"| {zero_method} | {' | '.join(cells)} |")
     by_method = ", ".join(f"{m}: {v:.4g}" for m, v in sorted(stats["median_difference_by_method"].items()))
     n_nonzero = n - n_zero
     paper_t = reported["handshake_wilcoxon"]["T"]

@@ -1,0 +1,18 @@
+# A small configuration for quick end-to-end runs and the pipeline tests:
+# a 10 x 10 grid with 3 x 3 footprints, 3 robots x 4 steps, 2 seeds (the
+# quantile sets are the defaults: config files merge mappings key by key). Use it on top of config/config.yaml:
+#   snakemake --cores 2 --configfile config/small.yaml
+field:
+  grid_cells: 10
+  footprint: 3
+scene:
+  width_px: 80
+  height_px: 60
+gp:
+  pilot_cells: 8
+mission:
+  n_robots: 3
+  budget: 4
+experiment:
+  seeds: [0, 1]
+  calibration_seeds: [100]

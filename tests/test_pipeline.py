@@ -1,0 +1,155 @@
+"""The Snakemake pipeline end to end on config/small.yaml, in a scratch working directory."""
+
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from msgutil.field import Field
+
+ROOT = Path(__file__).resolve().parents[1]
+JASPER = ROOT.parent / "shared" / "data" / "jasper_ridge" / "jasperRidge2_R198.img"
+SMALL = ["--configfile", "config/config.yaml", "config/small.yaml"]
+COMMITTED = ["tables/comms.csv", "tables/comms.md", "tables/comms.tex", "stats/handshake_wilcoxon.json"]
+
+pytestmark = pytest.mark.pipeline
+
+
+def workdir(path: Path) -> Path:
+    """A directory that runs the repository's workflow but writes its own results/."""
+    path.mkdir(parents=True, exist_ok=True)
+    for name in ("Snakefile", "workflow", "config", "paper"):
+        (path / name).symlink_to(ROOT / name)
+    return path
+
+
+def snakemake(cwd: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    env = {**os.environ, "OPENBLAS_NUM_THREADS": "1"}
+    result = subprocess.run(["snakemake", *args], cwd=cwd, capture_output=True, text=True, env=env)
+    if check and result.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(args)} failed:\n{result.stdout}\n{result.stderr}")
+    return result
+
+
+def planned_jobs(result: subprocess.CompletedProcess) -> dict[str, int]:
+    """{rule: count} from the first 'Job stats' table of a dry run."""
+    lines = result.stdout.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.split() == ["job", "count"]) + 2
+    counts = {}
+    for line in lines[start:]:
+        parts = line.split()
+        if len(parts) != 2 or parts[0] == "total":
+            break
+        counts[parts[0]] = int(parts[1])
+    return counts
+
+
+@pytest.fixture(scope="module")
+def small_runs(tmp_path_factory):
+    """The small replication run once with --cores 2 and once with --cores 1."""
+    runs = {}
+    for cores in ("2", "1"):
+        cwd = workdir(tmp_path_factory.mktemp(f"cores{cores}"))
+        snakemake(cwd, "--cores", cores, "--quiet", *SMALL)
+        runs[cores] = cwd
+    return runs
+
+
+def test_default_dry_run_plans_every_cell(tmp_path):
+    counts = planned_jobs(snakemake(workdir(tmp_path), "-n", "--cores", "2"))
+    # 3 sets x 5 seeds x (4 methods x 2 handshake arms + Never once)
+    assert counts["simulate"] == 3 * 5 * 9
+    for rule in ("scene", "field", "fit_gp", "calibrate", "collect", "table", "stats", "replication_report"):
+        assert counts[rule] == 1
+
+
+def test_invalid_config_fails_before_any_job_naming_the_key(tmp_path):
+    cwd = workdir(tmp_path)
+    (cwd / "bad.yaml").write_text(yaml.safe_dump({"experiment": {"quantile_sets": {"bad": [1.5]}}}))
+    result = snakemake(cwd, "--cores", "2", "--configfile", "config/config.yaml", "bad.yaml", check=False)
+    assert result.returncode != 0
+    assert "experiment.quantile_sets.bad[0]" in result.stdout + result.stderr
+    assert not (cwd / "results").exists()
+
+
+def test_unknown_key_fails_naming_it(tmp_path):
+    cwd = workdir(tmp_path)
+    (cwd / "bad.yaml").write_text(yaml.safe_dump({"mission": {"budgt": 3}}))
+    result = snakemake(cwd, "-n", "--configfile", "config/config.yaml", "bad.yaml", check=False)
+    assert result.returncode != 0
+    assert "mission.budgt" in result.stdout + result.stderr
+
+
+def test_field_stage_alone(tmp_path):
+    cwd = workdir(tmp_path)
+    snakemake(cwd, "results/field/field.npz", "--cores", "2", "--quiet", *SMALL)
+    field = Field.load(cwd / "results/field/field.npz")
+    assert field.values.shape == (30, 30)
+    assert (cwd / "results/field/field.png").stat().st_size > 0
+    assert not (cwd / "results/cells").exists()
+
+
+def test_small_replication_is_identical_with_one_and_two_cores(small_runs):
+    for name in COMMITTED:
+        two = (small_runs["2"] / "results" / name).read_bytes()
+        one = (small_runs["1"] / "results" / name).read_bytes()
+        assert two == one, name
+
+
+def test_small_replication_table_counts(small_runs):
+    table = pd.read_csv(small_runs["2"] / "results/tables/comms.csv", index_col="method")
+    steps, receivers = 3 * 4, 3 - 1
+    assert table.loc["Always", "attempted_mean"] == steps * receivers
+    assert table.loc["Always", "attempted_sd"] == 0
+    assert table.loc["Never", "attempted_mean"] == 0
+    assert (table["successful_mean"] <= table["attempted_mean"]).all()
+
+
+def test_small_replication_outputs_exist(small_runs):
+    results = small_runs["2"] / "results"
+    figures = ["tradeoff", "cumulative_load", "transmissions", "rmse", "example_paths", "handshake",
+               "thresholds", "rulegraph"]
+    for name in figures:
+        for ext in ("pdf", "png"):
+            assert (results / "figures" / f"{name}.{ext}").stat().st_size > 0
+    assert "Replication report" in (results / "replication.md").read_text()
+
+
+def test_rerun_has_nothing_to_do(small_runs):
+    result = snakemake(small_runs["2"], "-n", "--cores", "2", *SMALL)
+    assert "Nothing to be done" in result.stdout + result.stderr
+
+
+def test_forcerun_table_reruns_only_the_table_stage(small_runs):
+    counts = planned_jobs(snakemake(small_runs["2"], "-n", "--cores", "2", *SMALL, "--forcerun", "table"))
+    assert set(counts) <= {"table", "replication_report", "all"}
+    assert counts["table"] == 1
+
+
+def test_an_interrupted_run_recomputes_only_the_unfinished_cell(small_runs):
+    """As if stopped after all cells but one: one cell and everything after the cells missing."""
+    cwd = small_runs["1"]
+    for stage in ("collected", "tables", "stats", "figures"):
+        shutil.rmtree(cwd / "results" / stage)
+    (cwd / "results/replication.md").unlink()
+    for suffix in (".json", ".steps.csv"):
+        (cwd / f"results/cells/extrema/action/handshake/seed1{suffix}").unlink()
+    counts = planned_jobs(snakemake(cwd, "-n", "--cores", "2", *SMALL))
+    assert counts["simulate"] == 1
+    assert counts["collect"] == 1
+
+
+@pytest.mark.shared
+@pytest.mark.skipif(not JASPER.exists(), reason="../shared/data/jasper_ridge is absent")
+def test_jasper_ridge_field_stage(tmp_path):
+    cwd = workdir(tmp_path)
+    (cwd / "jasper.yaml").write_text(yaml.safe_dump({"field": {"raster": str(JASPER)}}))
+    snakemake(cwd, "results/field/field.npz", "--cores", "2", "--quiet",
+              "--configfile", "config/config.yaml", "jasper.yaml")
+    field = Field.load(cwd / "results/field/field.npz")
+    assert field.values.shape == (125, 125)
+    assert field.band_index == 1
