@@ -119,7 +119,7 @@ def test_unknown_deeply_nested_key():
 
 
 def test_string_for_int_is_a_type_error():
-    msg = _error({"mission": {"n_robots": "4"}})
+    msg = _error({"mission": {"n_robots": "four"}})
     assert "mission.n_robots" in msg
     assert "integer" in msg
 
@@ -286,3 +286,13 @@ def test_every_schema_key_documented_in_readme():
 def test_workflow_schema_is_the_package_schema():
     linked = ROOT / "workflow" / "schemas" / "config.schema.yaml"
     assert yaml.safe_load(linked.read_text()) == schema()
+
+
+def test_command_line_strings_are_parsed_to_the_schema_types():
+    """snakemake --config mission='{budget: 20}' delivers '20'; it must count as 20."""
+    cfg = validate({"mission": {"budget": "20", "spread_alpha": "0.3"}, "experiment": {"seeds": ["7", "8"]}})
+    assert cfg["mission"]["budget"] == 20 and cfg["mission"]["spread_alpha"] == 0.3
+    assert cfg["experiment"]["seeds"] == [7, 8]
+    assert validate({"field": {"raster": "123"}})["field"]["raster"] == "123"
+    with pytest.raises(ConfigError, match="mission.budget"):
+        validate({"mission": {"budget": "twenty"}})

@@ -73,12 +73,39 @@ def deep_merge(base: dict, override: dict) -> dict:
     return out
 
 
+def _accepts_string(subschema: dict) -> bool:
+    types = subschema.get("type", [])
+    types = [types] if isinstance(types, str) else types
+    return "string" in types or "enum" in subschema or not types
+
+
+def _parse_strings(value, subschema: dict):
+    """Parse YAML scalars that arrived as strings where the schema wants another type.
+
+    Snakemake's ``--config key='{a: 1}'`` reads nested values as strings; this
+    turns '1' into 1 for an integer key, and leaves string keys alone.
+    """
+    if isinstance(value, str) and not _accepts_string(subschema):
+        try:
+            return yaml.safe_load(value)
+        except yaml.YAMLError:
+            return value
+    if isinstance(value, dict):
+        props, extra = subschema.get("properties", {}), subschema.get("additionalProperties")
+        return {
+            k: _parse_strings(v, props.get(k, extra if isinstance(extra, dict) else {})) for k, v in value.items()
+        }
+    if isinstance(value, list) and isinstance(subschema.get("items"), dict):
+        return [_parse_strings(v, subschema["items"]) for v in value]
+    return value
+
+
 def validate(config: dict) -> dict:
     """Return a validated copy of ``config`` with every default filled in.
 
     Raises ConfigError naming the first offending key.
     """
-    config = copy.deepcopy(config) if config is not None else {}
+    config = _parse_strings(copy.deepcopy(config) if config is not None else {}, schema())
     errors = sorted(_Validator(schema()).iter_errors(config), key=lambda e: list(e.absolute_path))
     if errors:
         raise ConfigError(_describe(errors[0]))
