@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from threadpoolctl import threadpool_limits
 
-from msgutil.field import discretise
+from msgutil.field import synthetic
 from msgutil.gp import Hyper, Lattice
 
 # One BLAS thread: the simulator's matrices are small, and several threads per
@@ -15,23 +15,8 @@ threadpool_limits(1)
 
 
 def make_field(G: int, k: int, extent=(40.0, 40.0), seed: int = 0, invalid=None):
-    """A small synthetic msgutil.field.Field: smooth random bumps on the (G*k, G*k) lattice.
-
-    invalid: None or a (G, G) bool mask of cells to make invalid (NaN pixels).
-    The image has one pixel per lattice point, so ``discretise`` reads it exactly.
-    """
-    rng = np.random.default_rng(seed)
-    n = G * k
-    r, c = np.meshgrid(np.arange(n) + 0.5, np.arange(n) + 0.5, indexing="ij")
-    image = np.zeros((n, n))
-    for _ in range(6):
-        r0, c0 = rng.uniform(0, n, 2)
-        width = rng.uniform(0.1, 0.3) * n
-        image += rng.uniform(0.3, 1.0) * np.exp(-0.5 * ((r - r0) ** 2 + (c - c0) ** 2) / width**2)
-    image = (image - image.min()) / (image.max() - image.min())
-    if invalid is not None:
-        image[np.repeat(np.repeat(np.asarray(invalid, bool), k, 0), k, 1)] = np.nan
-    return discretise(image, G, k, tuple(float(v) for v in extent), source=f"synthetic seed {seed}")
+    """A small synthetic Field (msgutil.field.synthetic)."""
+    return synthetic(G, k, extent, seed, invalid)
 
 
 def corner_invalid(G: int) -> np.ndarray:

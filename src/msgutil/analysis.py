@@ -35,7 +35,6 @@ DISPLAY_NAMES = {
     "reward": "Reward",
 }
 PAIR_KEYS = ["quantile_set", "seed"]
-CELL_KEYS = ["method", "quantile_set", "seed", "handshake"]
 TABLE_COLUMNS = [
     "attempted_mean",
     "attempted_sd",

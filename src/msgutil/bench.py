@@ -47,6 +47,17 @@ from pathlib import Path
 import numpy as np
 from threadpoolctl import threadpool_info, threadpool_limits
 
+from msgutil import config as config_mod
+from msgutil import experiment
+from msgutil import gp, mission, objective, planner, utility
+from msgutil.experiment import write_json
+from msgutil.field import Field
+from msgutil.field import synthetic
+from msgutil.mission import MissionSpec
+from msgutil.mission import launch_cells
+from msgutil.reference import run_reference_mission
+from msgutil.utility import threshold_for
+
 DEFAULT_CONFIG = "config/config.yaml"
 DEFAULT_FIELD = "results/field/field.npz"
 DEFAULT_GP = "results/calibration/gp.yaml"
@@ -108,42 +119,12 @@ class Setup:
         return self.config["experiment"]["quantile_sets"][QUANTILE_SET]
 
     def threshold(self, method: str) -> float:
-        from msgutil.utility import threshold_for
-
         return threshold_for(method, self.thresholds)
 
 
 def tiny_field(grid: int = TINY_GRID, footprint: int = TINY_FOOTPRINT, seed: int = 0, extent=(40.0, 40.0)):
-    """A small all-valid synthetic Field: smooth random bumps, one pixel per lattice point."""
-    from msgutil.field import discretise
-
-    rng = np.random.default_rng(seed)
-    n = grid * footprint
-    r, c = np.meshgrid(np.arange(n) + 0.5, np.arange(n) + 0.5, indexing="ij")
-    image = np.zeros((n, n))
-    for _ in range(6):
-        r0, c0 = rng.uniform(0, n, 2)
-        width = rng.uniform(0.1, 0.3) * n
-        image += rng.uniform(0.3, 1.0) * np.exp(-0.5 * ((r - r0) ** 2 + (c - c0) ** 2) / width**2)
-    image = (image - image.min()) / (image.max() - image.min())
-    return discretise(image, grid, footprint, extent, source=f"msgutil.bench tiny field {grid}x{grid} k={footprint}")
-
-
-def read_thresholds(path) -> dict:
-    """{'reward', 'ego_reward'} from a thresholds.yaml (the pipeline's reader where available)."""
-    try:
-        from msgutil.experiment import read_thresholds as reader
-    except ImportError:
-        try:
-            from msgutil.pipeline import read_thresholds as reader
-        except ImportError:
-            reader = None
-    if reader is not None:
-        return reader(path)
-    from msgutil.experiment import read_yaml
-
-    data = read_yaml(path)
-    return {name: data[name] for name in ("reward", "ego_reward")}
+    """A small all-valid synthetic Field."""
+    return synthetic(grid, footprint, extent, seed)
 
 
 def _with_mission(config: dict, **mission) -> dict:
@@ -155,10 +136,6 @@ def _with_mission(config: dict, **mission) -> dict:
 
 def load_setup(tiny: bool, config_paths, field_path, gp_path, thresholds_path) -> Setup:
     """The default pipeline's inputs, or for tiny the in-memory synthetic field with fixed values."""
-    from msgutil import config as config_mod
-    from msgutil import experiment
-    from msgutil.field import Field
-
     paths = list(config_paths or [DEFAULT_CONFIG])
     if tiny:
         config = config_mod.load(*[p for p in paths if Path(p).exists()])
@@ -181,15 +158,13 @@ def load_setup(tiny: bool, config_paths, field_path, gp_path, thresholds_path) -
         config,
         Field.load(field_path),
         experiment.read_hyper(gp_path),
-        read_thresholds(thresholds_path),
+        experiment.read_thresholds(thresholds_path),
         {"config": paths, "field": str(field_path), "gp": str(gp_path), "thresholds": str(thresholds_path)},
     )
 
 
 def run_fast(setup: Setup, method: str, config: dict | None = None):
     """(seconds, MissionResult) of one fast cell."""
-    from msgutil import experiment
-
     cell = experiment.Cell(method, QUANTILE_SET, SEED, False)
     t0 = time.perf_counter()
     result = experiment.run_mission_for(config or setup.config, setup.field, setup.hyper,
@@ -199,9 +174,6 @@ def run_fast(setup: Setup, method: str, config: dict | None = None):
 
 def run_ref(setup: Setup, method: str):
     """(seconds, MissionResult) of the reference implementation on the same cell."""
-    from msgutil.mission import MissionSpec
-    from msgutil.reference import run_reference_mission
-
     spec = MissionSpec.from_config(setup.config)
     t0 = time.perf_counter()
     result = run_reference_mission(setup.field, setup.hyper, spec, method, setup.quantiles(), SEED, False,
@@ -328,8 +300,6 @@ PRIMARY_STAGES = ("gp_extend", "objective", "planning", "utilities")
 @contextmanager
 def instrumented(timer: StageTimer):
     """Wrap the simulator's stage functions with timer for the duration; restores the originals."""
-    from msgutil import gp, mission, objective, planner, utility
-
     patches = [
         (gp.LatticeGP, "extend", "gp_extend"),
         (gp.LatticeGP, "whitened", "gp_whitened"),
@@ -418,8 +388,6 @@ def fit_power_law(x, t) -> tuple[float, float]:
 
 def launch_alpha(setup: Setup, n_robots: int, alpha: float) -> float:
     """The smallest spread_alpha >= alpha (steps of 0.1, at most 1) that can launch n_robots."""
-    from msgutil.mission import launch_cells
-
     candidates = [alpha] + [round(a, 2) for a in np.arange(math.floor(alpha * 10) / 10 + 0.1, 1.0001, 0.1)
                             if a > alpha]
     for a in candidates:
@@ -797,8 +765,6 @@ SECTIONS = ("fast", "reference", "stages", "scaling", "rss", "blas", "dag")
 
 def run_bench(args_ns, log=print) -> dict:
     """Run the selected sections, write the JSON to args_ns.out and return the report."""
-    from msgutil.experiment import write_json
-
     mode = TINY if args_ns.tiny else FULL
     repeats = args_ns.repeats or mode.repeats
     sections = set(args_ns.sections or SECTIONS)

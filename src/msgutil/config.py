@@ -10,7 +10,6 @@ from __future__ import annotations
 import copy
 from importlib import resources
 from pathlib import Path
-from typing import Any
 
 import jsonschema
 import yaml

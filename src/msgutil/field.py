@@ -147,3 +147,24 @@ def discretise(
         band_index=band_index,
         source=source,
     )
+
+
+def synthetic(grid_cells: int, footprint: int, extent_m=(40.0, 40.0), seed: int = 0, invalid=None) -> Field:
+    """A small smooth random field for tests and benchmarks: six Gaussian bumps, one
+    pixel per lattice point (so ``discretise`` reads it exactly), normalised to [0, 1].
+
+    invalid: None or a (G, G) bool mask of cells to make invalid.
+    """
+    rng = np.random.default_rng(seed)
+    n = grid_cells * footprint
+    r, c = np.meshgrid(np.arange(n) + 0.5, np.arange(n) + 0.5, indexing="ij")
+    image = np.zeros((n, n))
+    for _ in range(6):
+        r0, c0 = rng.uniform(0, n, 2)
+        width = rng.uniform(0.1, 0.3) * n
+        image += rng.uniform(0.3, 1.0) * np.exp(-0.5 * ((r - r0) ** 2 + (c - c0) ** 2) / width**2)
+    image = (image - image.min()) / (image.max() - image.min())
+    if invalid is not None:
+        image[np.repeat(np.repeat(np.asarray(invalid, bool), footprint, 0), footprint, 1)] = np.nan
+    extent = tuple(float(v) for v in extent_m)
+    return discretise(image, grid_cells, footprint, extent, source=f"synthetic seed {seed}")

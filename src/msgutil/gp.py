@@ -60,44 +60,65 @@ def _rbf_1d(a: np.ndarray, b: np.ndarray, length_scale: float) -> np.ndarray:
 class LatticeGP:
     """Posterior of a GP conditioned on noisy observations at lattice points.
 
-    rows, cols: (n,) int lattice indices; y: (n,) observations;
-    chol: (n, n) lower Cholesky factor of K + noise_var * I;
-    white: (n,) = chol^-1 (y - mean).
-    A model memoises chol^-1 K(X, P) for the point sets P it was asked about;
-    a model made by ``extend`` derives its own from its parent's in O(n m |P|).
+    rows, cols: (n,) int lattice indices; y: (n,) observations.
+    The lower Cholesky factor L of K + noise_var * I is kept as block rows, one
+    per ``extend``: blocks[b] = (lower (m_b, s_b), corner (m_b, m_b)) with s_b the
+    block's first row, so L[s_b:s_b+m_b, :s_b] = lower and the diagonal block is
+    corner. A new model shares its parent's blocks and adds one: ``extend`` costs
+    O(n m) memory instead of copying an (n, n) factor.
+    white: (n,) = L^-1 (y - mean).
+    A model memoises L^-1 K(X, P) for the point sets P it was asked about; a
+    model made by ``extend`` derives its own from its parent's in O(n m |P|).
     """
 
-    def __init__(self, lattice: Lattice, rows=None, cols=None, y=None, chol=None, white=None, parent=None):
+    def __init__(self, lattice: Lattice, rows=None, cols=None, y=None, blocks=(), white=None, parent=None):
         self.lattice = lattice
         self.rows = np.zeros(0, dtype=np.intp) if rows is None else rows
         self.cols = np.zeros(0, dtype=np.intp) if cols is None else cols
         self.y = np.zeros(0) if y is None else y
-        self.chol = np.zeros((0, 0)) if chol is None else chol
+        self.blocks = blocks
         self.white = np.zeros(0) if white is None else white
         self._whitened: dict = {}
-        # (parent's memo, parent's size) when made by extend; keeps no reference to the parent itself
-        self._parent = parent
+        # the parent's memo when made by extend; keeps no reference to the parent itself
+        self._parent_whitened = parent
 
     @property
     def n(self) -> int:
         """Number of observations."""
         return len(self.y)
 
+    @property
+    def chol(self) -> np.ndarray:
+        """(n, n) the Cholesky factor L assembled from its block rows (for inspection and tests)."""
+        out = np.zeros((self.n, self.n))
+        for lower, corner in self.blocks:
+            start, stop = lower.shape[1], lower.shape[1] + len(corner)
+            out[start:stop, :start] = lower
+            out[start:stop, start:stop] = corner
+        return out
+
+    def _forward(self, rhs: np.ndarray) -> np.ndarray:
+        """L^-1 rhs for rhs (n, p), by block forward substitution."""
+        out = np.empty_like(rhs)
+        for lower, corner in self.blocks:
+            start, stop = lower.shape[1], lower.shape[1] + len(corner)
+            out[start:stop] = solve_triangular(
+                corner, rhs[start:stop] - lower @ out[:start], lower=True, check_finite=False
+            )
+        return out
+
     def whitened(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
-        """(n, m) chol^-1 K(X, P) for the lattice points P = (rows, cols), memoised."""
+        """(n, m) L^-1 K(X, P) for the lattice points P = (rows, cols), memoised."""
         key = (rows.tobytes(), cols.tobytes())
         out = self._whitened.get(key)
         if out is None:
-            above = self._parent[0].get(key) if self._parent else None
+            above = self._parent_whitened.get(key) if self._parent_whitened is not None else None
             if above is None:
-                cross = self.lattice.kernel(self.rows, self.cols, rows, cols)
-                out = solve_triangular(self.chol, cross, lower=True, check_finite=False)
+                out = self._forward(self.lattice.kernel(self.rows, self.cols, rows, cols))
             else:
-                n0 = self._parent[1]
-                cross = self.lattice.kernel(self.rows[n0:], self.cols[n0:], rows, cols)
-                below = solve_triangular(
-                    self.chol[n0:, n0:], cross - self.chol[n0:, :n0] @ above, lower=True, check_finite=False
-                )
+                lower, corner = self.blocks[-1]
+                cross = self.lattice.kernel(self.rows[len(above):], self.cols[len(above):], rows, cols)
+                below = solve_triangular(corner, cross - lower @ above, lower=True, check_finite=False)
                 out = np.vstack([above, below])
             self._whitened[key] = out
         return out
@@ -107,34 +128,31 @@ class LatticeGP:
         lat, hyp = self.lattice, self.lattice.hyper
         rows, cols, y = np.asarray(rows), np.asarray(cols), np.asarray(y, dtype=float)
         k_new = lat.kernel(rows, cols, rows, cols) + hyp.noise_var * np.eye(len(y))
-        n, m = self.n, len(y)
-        chol = np.zeros((n + m, n + m))
-        chol[:n, :n] = self.chol
-        if n:
-            cross = self.whitened(rows, cols)
-            chol[n:, :n] = cross.T
-            corner = cholesky(k_new - cross.T @ cross, lower=True, check_finite=False)
-            resid = y - hyp.mean - cross.T @ self.white
-        else:
-            corner = cholesky(k_new, lower=True, check_finite=False)
-            resid = y - hyp.mean
-        chol[n:, n:] = corner
+        cross = self.whitened(rows, cols)  # (n, m) = L^-1 K(X, new)
+        corner = cholesky(k_new - cross.T @ cross, lower=True, check_finite=False)
+        resid = y - hyp.mean - cross.T @ self.white
         return LatticeGP(
             lat,
             np.concatenate([self.rows, rows]),
             np.concatenate([self.cols, cols]),
             np.concatenate([self.y, y]),
-            chol,
+            self.blocks + ((np.ascontiguousarray(cross.T), corner),),
             np.concatenate([self.white, solve_triangular(corner, resid, lower=True, check_finite=False)]),
-            parent=(self._whitened, n),
+            parent=self._whitened,
         )
 
     @cached_property
     def alpha(self) -> np.ndarray:
-        """(n,) weights (K + noise I)^-1 (y - mean)."""
-        if not self.n:
-            return np.zeros(0)
-        return solve_triangular(self.chol, self.white, lower=True, trans="T", check_finite=False)
+        """(n,) weights (K + noise I)^-1 (y - mean) = L^-T white, by block back substitution."""
+        alpha = np.empty(self.n)
+        pending = np.zeros(self.n)  # sum over later blocks c of L[c, :]^T alpha_c
+        for lower, corner in reversed(self.blocks):
+            start, stop = lower.shape[1], lower.shape[1] + len(corner)
+            alpha[start:stop] = solve_triangular(
+                corner, self.white[start:stop] - pending[start:stop], lower=True, trans="T", check_finite=False
+            )
+            pending[:start] += lower.T @ alpha[start:stop]
+        return alpha
 
     @cached_property
     def mean_lattice(self) -> np.ndarray:
@@ -167,7 +185,7 @@ class LatticeGP:
         """log p(y | hyperparameters)."""
         return float(
             -0.5 * self.white @ self.white
-            - np.log(np.diag(self.chol)).sum()
+            - sum(np.log(np.diag(corner)).sum() for _, corner in self.blocks)
             - 0.5 * self.n * np.log(2 * np.pi)
         )
 
