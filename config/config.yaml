@@ -46,6 +46,7 @@ network:
 thresholds:
   source: calibrate         # 25th percentile of observed utilities (paper's procedure)
   percentile: 25
+  per_quantile_set: false   # one (T_rw, T_ego) pair for all quantile sets, as in the paper
   reward: 2.8e-4            # paper's T_rw, used only with source: fixed
   ego_reward: 8.3e-5        # paper's T_ego, used only with source: fixed
 

@@ -77,15 +77,22 @@ def calibration_utilities(field: Field, hyper: Hyper, spec: MissionSpec, quantil
     """Finite expected utilities U under Reward and Ego-reward, every message sent.
 
     One Always mission per (quantile set, calibration seed). Returns
-    {utility name: (m,) array}.
+    {quantile set: {utility name: (m,) array}}.
     """
-    observed = {name: [] for name in THRESHOLD_NAMES}
-    for quantiles in quantile_sets.values():
+    observed = {}
+    for set_name, quantiles in quantile_sets.items():
+        per_name = {name: [] for name in THRESHOLD_NAMES}
         for seed in seeds:
             result = run_mission(field, hyper, spec, "always", quantiles, seed, record=THRESHOLD_NAMES)
             for name in THRESHOLD_NAMES:
-                observed[name].extend(step[f"U_{name}"] for step in result.steps)
-    return {name: _finite(values) for name, values in observed.items()}
+                per_name[name].extend(step[f"U_{name}"] for step in result.steps)
+        observed[set_name] = {name: _finite(values) for name, values in per_name.items()}
+    return observed
+
+
+def pooled(observed: dict) -> dict:
+    """{utility name: (m,) array} over every quantile set of ``calibration_utilities`` output."""
+    return {name: np.concatenate([by_name[name] for by_name in observed.values()]) for name in THRESHOLD_NAMES}
 
 
 def _finite(values) -> np.ndarray:

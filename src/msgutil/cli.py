@@ -31,7 +31,7 @@ def _threshold(args, config):
     if args.method in ("always", "never"):
         return threshold_for(args.method, {})
     if Path(args.thresholds).exists():
-        return threshold_for(args.method, experiment.read_thresholds(args.thresholds))
+        return threshold_for(args.method, experiment.read_thresholds(args.thresholds, args.quantiles))
     if config["thresholds"]["source"] == "fixed":
         return threshold_for(args.method, config["thresholds"])
     raise SystemExit(

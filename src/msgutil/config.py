@@ -128,6 +128,9 @@ def _check_semantics(config: dict) -> None:
             f"{example['quantile_set']!r} is not one of experiment.quantile_sets "
             f"({', '.join(exp['quantile_sets'])})"
         )
+    th = config["thresholds"]
+    if th["per_quantile_set"] and th["source"] != "calibrate":
+        raise ConfigError("config key thresholds.per_quantile_set: needs thresholds.source: calibrate")
     lo, hi = config["field"]["clip_percentiles"]
     if not lo < hi:
         raise ConfigError(f"config key field.clip_percentiles: {lo} must be below {hi}")

@@ -64,10 +64,12 @@ def read_hyper(path) -> Hyper:
     return Hyper(data["length_scale_m"], data["signal_var"], data["mean"], data["noise_var"])
 
 
-def read_thresholds(path) -> dict:
-    """{'reward': T_rw, 'ego_reward': T_ego} from a thresholds.yaml."""
+def read_thresholds(path, quantile_set: str | None = None) -> dict:
+    """{'reward': T_rw, 'ego_reward': T_ego} from a thresholds.yaml: the quantile
+    set's own pair when it was calibrated per set, else the pooled one."""
     data = read_yaml(path)
-    return {name: data[name] for name in THRESHOLD_NAMES}
+    source = data.get("by_quantile_set", {}).get(quantile_set, data)
+    return {name: source[name] for name in THRESHOLD_NAMES}
 
 
 def run_mission_for(config: dict, field: Field, hyper: Hyper, threshold: float, cell: Cell) -> MissionResult:
@@ -86,7 +88,7 @@ def run_cell(config: dict, field: Field, hyper: Hyper, thresholds: dict, cell: C
 
 def simulate(config: dict, field_npz, gp_yaml, thresholds_yaml, cell: Cell, out_json, out_steps) -> MissionResult:
     """The pipeline's simulate stage: run one cell from the calibration files and write it."""
-    result = run_cell(config, Field.load(field_npz), read_hyper(gp_yaml), read_thresholds(thresholds_yaml), cell)
+    result = run_cell(config, Field.load(field_npz), read_hyper(gp_yaml), read_thresholds(thresholds_yaml, cell.quantile_set), cell)
     write_cell(result, out_json, out_steps)
     return result
 

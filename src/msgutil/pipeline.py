@@ -57,7 +57,11 @@ def fit_gp(config: dict, field_npz, out_yaml) -> None:
 
 
 def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None:
-    """Thresholds at the configured percentile of the utilities observed with every message sent."""
+    """Thresholds at the configured percentile of the utilities observed with every message sent.
+
+    thresholds.yaml holds the pooled thresholds (top-level reward, ego_reward)
+    and, with thresholds.per_quantile_set, one pair per quantile set.
+    """
     exp, th = config["experiment"], config["thresholds"]
     observed = calibration.calibration_utilities(
         Field.load(field_npz),
@@ -66,23 +70,34 @@ def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None
         exp["quantile_sets"],
         exp["calibration_seeds"],
     )
-    calibrated = calibration.thresholds_from(observed, th["percentile"])
+    all_sets = calibration.pooled(observed)
+    calibrated = calibration.thresholds_from(all_sets, th["percentile"])
     chosen = calibrated if th["source"] == "calibrate" else {name: th[name] for name in calibrated}
     record = {
         "source": th["source"],
         "percentile": th["percentile"],
+        "per_quantile_set": th["per_quantile_set"],
         "calibrated": calibrated,
-        "observed_count": {name: int(len(v)) for name, v in observed.items()},
+        "observed_count": {name: int(len(v)) for name, v in all_sets.items()},
     }
+    if th["per_quantile_set"]:
+        record["by_quantile_set"] = {
+            set_name: calibration.thresholds_from(by_name, th["percentile"]) for set_name, by_name in observed.items()
+        }
     experiment.write_yaml(record | chosen, out_yaml)
     frame = pd.concat(
-        [pd.DataFrame({"utility": name, "value": values}) for name, values in observed.items()], ignore_index=True
+        [
+            pd.DataFrame({"quantile_set": set_name, "utility": name, "value": values})
+            for set_name, by_name in observed.items()
+            for name, values in by_name.items()
+        ],
+        ignore_index=True,
     )
     frame.to_csv(out_utilities, index=False, float_format="%.17g")
 
 
 def read_utilities(path) -> dict:
-    """{utility name: (m,) observed values} from calibrate's CSV."""
+    """{utility name: (m,) observed values over all quantile sets} from calibrate's CSV."""
     frame = pd.read_csv(path)
     return {name: group["value"].to_numpy(dtype=float) for name, group in frame.groupby("utility", sort=True)}
 

@@ -152,6 +152,7 @@ properties:
         enum: [calibrate, fixed]
         default: calibrate
       percentile: {description: Percentile of the observed finite expected utilities used as threshold., type: number, minimum: 0, maximum: 100, default: 25}
+      per_quantile_set: {description: "Calibrate one (T_rw, T_ego) pair per quantile set instead of one pooled over all sets (the paper uses one pair); only with source: calibrate.", type: boolean, default: false}
       reward: {description: T_rw for Reward and Action when fixed (the paper's value)., type: number, minimum: 0, default: 2.8e-4}
       ego_reward: {description: T_ego for Ego-reward when fixed (the paper's value)., type: number, minimum: 0, default: 8.3e-5}
   experiment:

@@ -1,0 +1,96 @@
+"""Calibration: pilot survey, hyperparameter fit, thresholds pooled or per quantile set."""
+
+import numpy as np
+import pytest
+from numpy.testing import assert_allclose
+
+from conftest import SIM_HYPER, corner_invalid, make_field
+from msgutil import calibration, experiment
+from msgutil.mission import MissionSpec
+
+FIELD = make_field(8, 3, extent=(40.0, 40.0), seed=5, invalid=corner_invalid(8))
+SPEC = MissionSpec(n_robots=3, budget=3)
+SETS = {"low": [0.1, 0.2], "high": [0.9, 0.99]}
+
+
+@pytest.fixture(scope="module")
+def observed():
+    return calibration.calibration_utilities(FIELD, SIM_HYPER, SPEC, SETS, seeds=[7, 8])
+
+
+def test_utilities_are_finite_per_set_and_name(observed):
+    assert set(observed) == set(SETS)
+    for by_name in observed.values():
+        assert set(by_name) == {"reward", "ego_reward"}
+        for values in by_name.values():
+            assert len(values) and np.isfinite(values).all()
+
+
+def test_pooled_thresholds_are_the_percentile_of_all_sets(observed):
+    pooled = calibration.pooled(observed)
+    for name in ("reward", "ego_reward"):
+        everything = np.concatenate([observed["low"][name], observed["high"][name]])
+        assert_allclose(calibration.thresholds_from(pooled, 25)[name], np.percentile(everything, 25))
+
+
+def test_no_finite_utility_is_a_clear_error():
+    with pytest.raises(ValueError, match="reward"):
+        calibration.thresholds_from({"reward": np.array([])}, 25)
+
+
+def test_read_thresholds_prefers_the_quantile_set_pair(tmp_path):
+    path = tmp_path / "thresholds.yaml"
+    experiment.write_yaml(
+        {"reward": 1.0, "ego_reward": 2.0, "by_quantile_set": {"high": {"reward": 3.0, "ego_reward": 4.0}}}, path
+    )
+    assert experiment.read_thresholds(path, "high") == {"reward": 3.0, "ego_reward": 4.0}
+    assert experiment.read_thresholds(path, "low") == {"reward": 1.0, "ego_reward": 2.0}
+    assert experiment.read_thresholds(path) == {"reward": 1.0, "ego_reward": 2.0}
+
+
+def test_pilot_survey_measures_distinct_valid_cells_with_noise():
+    rows, cols, y = calibration.pilot_survey(FIELD, 0.05, seeds=[1, 2], n_cells=5)
+    k = FIELD.footprint
+    assert len(y) == 2 * 5 * k * k
+    assert FIELD.valid_points()[rows, cols].all()
+    residual = y - FIELD.values[rows, cols]
+    assert 0.02 < residual.std() < 0.08
+    again = calibration.pilot_survey(FIELD, 0.05, seeds=[1, 2], n_cells=5)
+    assert_allclose(again[2], y)
+
+
+def test_fit_recovers_the_length_scale_of_a_gp_sample():
+    """Data drawn from the GP prior itself: the ML length scale lands near the truth."""
+    from msgutil.gp import Hyper, Lattice
+
+    field = make_field(10, 3, extent=(60.0, 60.0), seed=0)
+    truth = Hyper(length_scale_m=8.0, signal_var=0.04, mean=0.3, noise_var=0.05**2)
+    lattice = Lattice(field.x_m, field.y_m, truth)
+    rng = np.random.default_rng(3)
+    cells = [(r, c) for r in range(0, 10, 2) for c in range(0, 10, 2)]
+    k = field.footprint
+    rows = np.concatenate([np.repeat(np.arange(r * k, r * k + k), k) for r, _ in cells])
+    cols = np.concatenate([np.tile(np.arange(c * k, c * k + k), k) for _, c in cells])
+    cov = lattice.kernel(rows, cols, rows, cols) + truth.noise_var * np.eye(len(rows))
+    y = truth.mean + np.linalg.cholesky(cov) @ rng.standard_normal(len(rows))
+    init = Hyper(3.0, 0.01, 0.0, truth.noise_var)
+    fitted, lml = calibration.fit_hyper(field, rows, cols, y, truth.noise_var, init, (0.5, 100.0))
+    assert 4.0 < fitted.length_scale_m < 16.0
+    assert 0.01 < fitted.signal_var < 0.16
+    assert abs(fitted.mean - truth.mean) < 0.2
+    assert np.isfinite(lml)
+
+
+def test_profiled_likelihood_is_the_gp_likelihood_at_the_gls_mean():
+    from msgutil.gp import Hyper, Lattice, LatticeGP
+
+    rows, cols, y = calibration.pilot_survey(FIELD, 0.05, seeds=[3], n_cells=6)
+    hyper = Hyper(6.0, 0.03, 0.0, 0.05**2)
+    nll, mean = calibration._profiled_fit(Lattice(FIELD.x_m, FIELD.y_m, hyper), rows, cols, y)
+    at_mean = Hyper(6.0, 0.03, mean, 0.05**2)
+    model = LatticeGP(Lattice(FIELD.x_m, FIELD.y_m, at_mean)).extend(rows, cols, y)
+    assert_allclose(-nll, model.log_marginal_likelihood(), rtol=1e-10)
+    # the GLS mean maximises the likelihood over constant means
+    for shift in (-0.05, 0.05):
+        other = Hyper(6.0, 0.03, mean + shift, 0.05**2)
+        assert LatticeGP(Lattice(FIELD.x_m, FIELD.y_m, other)).extend(rows, cols, y).log_marginal_likelihood() < -nll
