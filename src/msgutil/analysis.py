@@ -25,8 +25,9 @@ import pandas as pd
 import scipy.stats
 
 from msgutil.experiment import CELL_KEYS, read_json
+from msgutil.utility import UTILITIES
 
-METHODS = ("action", "always", "ego_reward", "never", "reward")
+METHODS = tuple(UTILITIES)  # registry order: action, always, ego_reward, never, reward
 DISPLAY_NAMES = {
     "action": "Action",
     "always": "Always",

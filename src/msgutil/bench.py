@@ -56,7 +56,7 @@ from msgutil.field import synthetic
 from msgutil.mission import MissionSpec
 from msgutil.mission import launch_cells
 from msgutil.reference import run_reference_mission
-from msgutil.utility import threshold_for
+from msgutil.utility import THRESHOLD_NAMES, threshold_for
 
 DEFAULT_CONFIG = "config/config.yaml"
 DEFAULT_FIELD = "results/field/field.npz"
@@ -141,7 +141,7 @@ def load_setup(tiny: bool, config_paths, field_path, gp_path, thresholds_path) -
         config = config_mod.load(*[p for p in paths if Path(p).exists()])
         mode = TINY
         config = _with_mission(config, n_robots=mode.n_robots, budget=mode.budget)
-        thresholds = {name: float(config["thresholds"][name]) for name in ("reward", "ego_reward")}
+        thresholds = {name: float(config["thresholds"][name]) for name in THRESHOLD_NAMES}
         return Setup(
             config,
             tiny_field(),

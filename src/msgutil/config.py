@@ -15,6 +15,7 @@ import jsonschema
 import yaml
 
 SCHEMA_RESOURCE = "data/config.schema.yaml"
+DEFAULT_SCENE = "results/scene/synthetic_lake.tif"
 
 
 class ConfigError(ValueError):
@@ -152,3 +153,8 @@ def load(*paths: str | Path) -> dict:
             raise ConfigError(f"{path}: a config file must hold a mapping of keys")
         merged = deep_merge(merged, data)
     return validate(merged)
+
+
+def raster_path(config: dict) -> str:
+    """The raster the field stage reads: field.raster, or the generated synthetic scene."""
+    return config["field"]["raster"] or DEFAULT_SCENE

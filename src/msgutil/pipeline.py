@@ -18,14 +18,6 @@ from msgutil.raster import build_field
 from msgutil.scene import make_scene
 from msgutil.utility import THRESHOLD_NAMES
 
-DEFAULT_SCENE = "results/scene/synthetic_lake.tif"
-
-
-def raster_path(config: dict) -> str:
-    """The raster the field stage reads: field.raster, or the generated synthetic scene."""
-    return config["field"]["raster"] or DEFAULT_SCENE
-
-
 def scene(config: dict, out_tif) -> None:
     """Write the synthetic lake scene."""
     s = config["scene"]

@@ -3,9 +3,8 @@ import os
 
 from snakemake.exceptions import WorkflowError
 
-from msgutil.config import ConfigError, validate
+from msgutil.config import DEFAULT_SCENE, ConfigError, raster_path, validate
 from msgutil.experiment import cells
-from msgutil.pipeline import DEFAULT_SCENE, raster_path
 
 try:
     _validated = validate(config)
