@@ -90,6 +90,39 @@ def test_posterior_equals_dense_solve_and_sklearn(seed):
     assert_allclose(gp.variance(rr, cc), sd**2, rtol=1e-8, atol=1e-13)
 
 
+@pytest.mark.parametrize("seed", range(6))
+def test_pooled_mean_equals_dense_solve(seed):
+    """The conjugate-gradient pooled model (eq. 11) matches the direct solve, revisited points included."""
+    rng = np.random.default_rng(200 + seed)
+    lat = random_lattice(rng)
+    rows, cols, y = random_data(rng, lat, int(rng.integers(5, 60)))
+    mean, _ = dense_posterior(lat, rows, cols, y)
+    pooled = LatticeGP.pooled_mean_lattice(lat, rows, cols, y)
+    assert pooled.shape == lat.shape
+    assert_allclose(pooled, mean, rtol=1e-9, atol=1e-12)
+    assert_allclose(DenseGP.pooled_mean_lattice(lat, rows, cols, y), mean, rtol=1e-9, atol=1e-12)
+
+
+def test_pooled_mean_matches_cholesky_on_many_footprints():
+    """At mission size (hundreds of 3 x 3 footprints, many revisited) CG agrees with the block Cholesky."""
+    rng = np.random.default_rng(7)
+    x = np.arange(60) * 0.64
+    lat = Lattice(x, x, Hyper(length_scale_m=3.2, signal_var=0.015, mean=0.23, noise_var=0.0025))
+    cells = rng.integers(0, 20, (300, 2))
+    offsets = np.arange(3)
+    rows = (cells[:, :1] * 3 + np.repeat(offsets, 3)[None, :]).ravel()
+    cols = (cells[:, 1:] * 3 + np.tile(offsets, 3)[None, :]).ravel()
+    y = 0.23 + rng.normal(0, 0.12, len(rows))
+    chol = LatticeGP(lat).extend(rows, cols, y).mean_lattice
+    assert_allclose(LatticeGP.pooled_mean_lattice(lat, rows, cols, y), chol, rtol=1e-9, atol=1e-12)
+
+
+def test_pooled_mean_without_convergence_raises(monkeypatch, small_lattice):
+    monkeypatch.setattr("msgutil.gp.cg", lambda *args, **kwargs: (np.zeros(3), 30))
+    with pytest.raises(RuntimeError, match="conjugate gradients"):
+        LatticeGP.pooled_mean_lattice(small_lattice, np.array([0, 1, 2]), np.array([0, 1, 2]), np.ones(3))
+
+
 @pytest.mark.parametrize("seed", range(3))
 def test_dense_reference_gp_equals_lattice_gp(seed):
     rng = np.random.default_rng(100 + seed)
@@ -211,3 +244,24 @@ def test_duplicate_points_revisits(small_lattice):
     # revisiting again after the fact (a later extend) gives the same model as one shot
     again = LatticeGP(small_lattice).extend(rows[:2], cols[:2], y[:2]).extend(rows[2:], cols[2:], y[2:])
     assert_allclose(again.mean_lattice, gp.mean_lattice, rtol=1e-10, atol=1e-12)
+
+
+def test_whitened_sets_equal_separate_solves(small_lattice):
+    """Sets solved together, derived from the parent's memo or repeated equal L^-1 K(X, P) solved alone."""
+    rng = np.random.default_rng(11)
+    rows, cols, y = random_data(rng, small_lattice, 12)
+    parent = LatticeGP(small_lattice).extend(rows[:8], cols[:8], y[:8])
+    sets = [(np.array([0, 1, 2]), np.array([3, 3, 4])), (np.array([5, 6]), np.array([1, 2])),
+            (np.array([4]), np.array([4]))]
+    parent.whitened(*sets[1])  # known to the parent: the child derives it
+    child = parent.extend(rows[8:], cols[8:], y[8:])
+    together = child.whitened_sets(sets + [sets[0]])
+    chol = child.chol
+    for (rr, cc), got in zip(sets + [sets[0]], together):
+        alone = np.linalg.solve(chol, small_lattice.kernel(child.rows, child.cols, rr, cc))
+        assert got.shape == (child.n, len(rr))
+        assert_allclose(got, alone, rtol=1e-10, atol=1e-13)
+    for (rr, cc), var in zip(sets, child.variances(sets)):
+        assert_allclose(var, child.variance(rr, cc), rtol=1e-12, atol=0)
+    _, dense_var = dense_posterior(small_lattice, child.rows, child.cols, child.y)
+    assert_allclose(child.variances(sets)[0], dense_var[sets[0]], rtol=1e-8, atol=1e-13)

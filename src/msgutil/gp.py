@@ -6,7 +6,9 @@ posterior mean over the whole lattice is ``m + s^2 * Ky[:, R] @ A @ Kx[:, C].T``
 with A the scatter of the weights alpha onto the used rows R and columns C
 (DESIGN.md section 3). Models are immutable: ``extend`` returns a new model
 whose Cholesky factor grows by one block, so "this model plus a hypothetical
-message" never touches the original.
+message" never touches the original. The pooled model of eq. 11, built once
+from all data, is solved by conjugate gradients on the same factorised product
+instead of a Cholesky factor.
 """
 
 from __future__ import annotations
@@ -16,6 +18,10 @@ from functools import cached_property
 
 import numpy as np
 from scipy.linalg import cholesky, solve_triangular
+from scipy.sparse.linalg import LinearOperator, cg
+
+# Relative residual at which the pooled model's conjugate-gradient solve stops.
+POOLED_CG_RTOL = 1e-14
 
 
 @dataclass(frozen=True)
@@ -55,6 +61,26 @@ class Lattice:
 def _rbf_1d(a: np.ndarray, b: np.ndarray, length_scale: float) -> np.ndarray:
     diff = a[:, None] - b[None, :]
     return np.exp(-0.5 * (diff / length_scale) ** 2)
+
+
+class Scatter:
+    """Lattice points (rows, cols: (n,)) as positions in the grid of their used rows R and columns C."""
+
+    def __init__(self, rows: np.ndarray, cols: np.ndarray):
+        self.used_rows, row_pos = np.unique(rows, return_inverse=True)
+        self.used_cols, col_pos = np.unique(cols, return_inverse=True)
+        self.shape = (len(self.used_rows), len(self.used_cols))
+        self.flat = np.ravel_multi_index((row_pos, col_pos), self.shape)
+
+    def __call__(self, z: np.ndarray) -> np.ndarray:
+        """(|R|, |C|) sums of z (n,) at each used (row, col); repeated points add up."""
+        return np.bincount(self.flat, weights=z, minlength=self.shape[0] * self.shape[1]).reshape(self.shape)
+
+
+def _mean_update(lattice: Lattice, scatter: Scatter, alpha: np.ndarray) -> np.ndarray:
+    """(ny, nx) K(X#, X) alpha for weights alpha (n,) at the scattered points."""
+    return lattice.hyper.signal_var * (lattice.Ky[:, scatter.used_rows] @ scatter(alpha)
+                                       @ lattice.Kx[:, scatter.used_cols].T)
 
 
 class LatticeGP:
@@ -109,19 +135,34 @@ class LatticeGP:
 
     def whitened(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         """(n, m) L^-1 K(X, P) for the lattice points P = (rows, cols), memoised."""
-        key = (rows.tobytes(), cols.tobytes())
-        out = self._whitened.get(key)
-        if out is None:
+        return self.whitened_sets([(rows, cols)])[0]
+
+    def whitened_sets(self, point_sets) -> list[np.ndarray]:
+        """[(n, m_s)] L^-1 K(X, P_s) for point sets P_s = (rows, cols), each memoised.
+
+        A set the parent knew is derived from the parent's in O(n m |P_s|); the
+        remaining sets share one block forward substitution.
+        """
+        keys = [(rows.tobytes(), cols.tobytes()) for rows, cols in point_sets]
+        missing = {}
+        for key, (rows, cols) in zip(keys, point_sets):
+            if key in self._whitened or key in missing:
+                continue
             above = self._parent_whitened.get(key) if self._parent_whitened is not None else None
             if above is None:
-                out = self._forward(self.lattice.kernel(self.rows, self.cols, rows, cols))
+                missing[key] = (rows, cols)
             else:
                 lower, corner = self.blocks[-1]
                 cross = self.lattice.kernel(self.rows[len(above):], self.cols[len(above):], rows, cols)
                 below = solve_triangular(corner, cross - lower @ above, lower=True, check_finite=False)
-                out = np.vstack([above, below])
-            self._whitened[key] = out
-        return out
+                self._whitened[key] = np.vstack([above, below])
+        if missing:
+            rows, cols = (np.concatenate(parts) for parts in zip(*missing.values()))
+            solved = self._forward(self.lattice.kernel(self.rows, self.cols, rows, cols))
+            ends = np.cumsum([len(r) for r, _ in missing.values()])
+            for key, part in zip(missing, np.split(solved, ends[:-1], axis=1)):
+                self._whitened[key] = part
+        return [self._whitened[key] for key in keys]
 
     def extend(self, rows: np.ndarray, cols: np.ndarray, y: np.ndarray) -> LatticeGP:
         """A new model with m more observations (rows, cols, y: (m,)); self is unchanged."""
@@ -160,21 +201,46 @@ class LatticeGP:
         lat = self.lattice
         out = np.full(lat.shape, lat.hyper.mean)
         if self.n:
-            used_rows, row_pos = np.unique(self.rows, return_inverse=True)
-            used_cols, col_pos = np.unique(self.cols, return_inverse=True)
-            scatter = np.zeros((len(used_rows), len(used_cols)))
-            np.add.at(scatter, (row_pos, col_pos), self.alpha)
-            out += lat.hyper.signal_var * (lat.Ky[:, used_rows] @ scatter @ lat.Kx[:, used_cols].T)
+            out += _mean_update(lat, Scatter(self.rows, self.cols), self.alpha)
         out.flags.writeable = False
         return out
 
+    @classmethod
+    def pooled_mean_lattice(cls, lattice: Lattice, rows, cols, y) -> np.ndarray:
+        """(ny, nx) posterior mean of the GP on all of (rows, cols, y: (n,)) at once (eq. 11).
+
+        Solves (K + noise I) alpha = y - mean by conjugate gradients with the
+        product K z = s^2 Ky[R, R] Z Kx[C, C]^T (Z the scatter of z onto the
+        used rows R and columns C): two small matrix products per iteration
+        whatever n is, where the Cholesky factor of ``extend`` costs O(n^3).
+        Stops at relative residual POOLED_CG_RTOL.
+        """
+        hyp = lattice.hyper
+        rows, cols, y = np.asarray(rows), np.asarray(cols), np.asarray(y, dtype=float)
+        scatter = Scatter(rows, cols)
+        ky = hyp.signal_var * lattice.Ky[np.ix_(scatter.used_rows, scatter.used_rows)]
+        kx_t = lattice.Kx[np.ix_(scatter.used_cols, scatter.used_cols)].T
+
+        def k_plus_noise(z: np.ndarray) -> np.ndarray:
+            return (ky @ scatter(z) @ kx_t).ravel()[scatter.flat] + hyp.noise_var * z
+
+        n = len(y)
+        alpha, info = cg(LinearOperator((n, n), k_plus_noise), y - hyp.mean, rtol=POOLED_CG_RTOL, atol=0.0,
+                         maxiter=10 * n)
+        if info != 0:
+            raise RuntimeError(f"pooled GP: conjugate gradients did not reach rtol {POOLED_CG_RTOL} in {info} steps")
+        return np.full(lattice.shape, hyp.mean) + _mean_update(lattice, scatter, alpha)
+
     def variance(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         """(m,) posterior variance of the latent field at lattice points (rows, cols: (m,))."""
-        prior = np.full(len(rows), self.lattice.hyper.signal_var)
+        return self.variances([(rows, cols)])[0]
+
+    def variances(self, point_sets) -> list[np.ndarray]:
+        """[(m_s,)] posterior variances at each point set (rows, cols), computed together."""
+        prior = self.lattice.hyper.signal_var
         if not self.n:
-            return prior
-        v = self.whitened(rows, cols)
-        return prior - np.einsum("ij,ij->j", v, v)
+            return [np.full(len(rows), prior) for rows, _ in point_sets]
+        return [prior - np.einsum("ij,ij->j", v, v) for v in self.whitened_sets(point_sets)]
 
     def predict(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         """(m,) posterior mean at lattice points, by a direct kernel product."""
@@ -188,4 +254,3 @@ class LatticeGP:
             - sum(np.log(np.diag(corner)).sum() for _, corner in self.blocks)
             - 0.5 * self.n * np.log(2 * np.pi)
         )
-

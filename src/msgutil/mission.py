@@ -111,9 +111,9 @@ def final_estimate(
     Returns (estimates (|Q|,), truth (|Q|,), RMSE).
     """
     rows, cols, y = (np.concatenate(parts) for parts in zip(*measurements))
-    pooled = gp_class(lattice).extend(rows, cols, y)
+    pooled = gp_class.pooled_mean_lattice(lattice, rows, cols, y)
     valid = field.valid_points()
-    estimates = np.quantile(pooled.mean_lattice[valid], quantiles)
+    estimates = np.quantile(pooled[valid], quantiles)
     truth = np.quantile(field.values[valid], quantiles)
     return estimates, truth, float(np.sqrt(np.mean((estimates - truth) ** 2)))
 

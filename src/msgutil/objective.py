@@ -62,4 +62,8 @@ class Objective:
 
     def variance_term(self, gp: LatticeGP, rows, cols) -> float:
         """c * sum of the model's variance at the points (rows, cols: (m,))."""
-        return self.c * float(gp.variance(rows, cols).sum())
+        return float(self.variance_terms(gp, [(rows, cols)])[0])
+
+    def variance_terms(self, gp: LatticeGP, point_sets) -> np.ndarray:
+        """(len(point_sets),) variance_term of each point set (rows, cols), computed together."""
+        return np.array([self.c * float(v.sum()) for v in gp.variances(point_sets)])

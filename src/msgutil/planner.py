@@ -53,7 +53,7 @@ def planning_scores(gp: LatticeGP, candidates, grid: Grid, objective: Objective,
     the general formula instead (tests prove the two agree).
     """
     if not exact:
-        return np.array([objective.variance_term(gp, *grid.points(cell)) for cell in candidates])
+        return objective.variance_terms(gp, [grid.points(cell) for cell in candidates])
     scores = []
     for cell in candidates:
         rows, cols = grid.points(cell)

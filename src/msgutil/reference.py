@@ -48,7 +48,8 @@ class DenseGP:
 
     Same interface as :class:`msgutil.gp.LatticeGP`: ``n``, ``rows``, ``cols``,
     ``y`` ((n,) lattice indices and observations), ``extend``, ``mean_lattice``
-    ((ny, nx)), ``variance(rows, cols)`` and ``predict(rows, cols)``.
+    ((ny, nx)), ``pooled_mean_lattice``, ``variance(rows, cols)`` and
+    ``predict(rows, cols)``.
     Coordinates are metres, (x_m[col], y_m[row]).
     """
 
@@ -83,6 +84,11 @@ class DenseGP:
             np.concatenate([self.cols, np.asarray(cols, dtype=np.intp)]),
             np.concatenate([self.y, np.asarray(y, dtype=float)]),
         )
+
+    @classmethod
+    def pooled_mean_lattice(cls, lattice: Lattice, rows, cols, y) -> np.ndarray:
+        """(ny, nx) posterior mean of the GP fitted on all of (rows, cols, y: (n,))."""
+        return cls(lattice, rows, cols, y).mean_lattice
 
     def predict(self, rows, cols) -> np.ndarray:
         """(m,) posterior mean at lattice points."""
@@ -143,6 +149,10 @@ class ReferenceObjective:
     def variance_term(self, gp, rows, cols) -> float:
         """c * sum of the model's variance at (rows, cols)."""
         return self.c * float(np.sum(gp.variance(rows, cols)))
+
+    def variance_terms(self, gp, point_sets) -> np.ndarray:
+        """(len(point_sets),) variance_term of each point set (rows, cols)."""
+        return np.array([self.variance_term(gp, rows, cols) for rows, cols in point_sets])
 
 
 # --- reference utilities (eq. 6-10), same signature as msgutil.utility ----------------------
