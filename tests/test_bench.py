@@ -117,16 +117,16 @@ def test_instrumented_restores_the_originals():
     from msgutil import gp, mission, objective, planner, utility
 
     before = (
-        gp.LatticeGP.__dict__["extend"], gp.LatticeGP.__dict__["mean_lattice"], objective.Objective.__dict__["value"],
+        gp.LatticeGP.__dict__["extend_parts"], gp.LatticeGP.__dict__["mean_lattice"], objective.Objective.__dict__["value"],
         objective.quantile_se, mission.plan, planner.best_moves, utility.best_moves, dict(utility.UTILITIES),
     )
     timer = bench.StageTimer()
     with bench.instrumented(timer):
-        assert gp.LatticeGP.__dict__["extend"] is not before[0]
+        assert gp.LatticeGP.__dict__["extend_parts"] is not before[0]
         assert utility.UTILITIES["action"] is not before[7]["action"]
         assert utility.UTILITIES["action"].__name__ == "action"
     after = (
-        gp.LatticeGP.__dict__["extend"], gp.LatticeGP.__dict__["mean_lattice"], objective.Objective.__dict__["value"],
+        gp.LatticeGP.__dict__["extend_parts"], gp.LatticeGP.__dict__["mean_lattice"], objective.Objective.__dict__["value"],
         objective.quantile_se, mission.plan, planner.best_moves, utility.best_moves, dict(utility.UTILITIES),
     )
     assert after == before

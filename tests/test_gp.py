@@ -265,3 +265,19 @@ def test_whitened_sets_equal_separate_solves(small_lattice):
         assert_allclose(var, child.variance(rr, cc), rtol=1e-12, atol=0)
     _, dense_var = dense_posterior(small_lattice, child.rows, child.cols, child.y)
     assert_allclose(child.variances(sets)[0], dense_var[sets[0]], rtol=1e-8, atol=1e-13)
+
+
+def test_extend_parts_equals_extending_by_their_concatenation(small_lattice):
+    rng = np.random.default_rng(12)
+    rows, cols, y = random_data(rng, small_lattice, 14)
+    base = LatticeGP(small_lattice).extend(rows[:6], cols[:6], y[:6])
+    base.whitened(rows[6:9], cols[6:9])  # one part is memoised, the other is solved
+    parts = [(rows[6:9], cols[6:9], y[6:9]), (rows[9:], cols[9:], y[9:])]
+    together = base.extend_parts(parts)
+    concatenated = base.extend(rows[6:], cols[6:], y[6:])
+    assert len(together.blocks) == len(base.blocks) + 1
+    assert_array_equal(together.y, y)
+    assert_allclose(together.chol, concatenated.chol, rtol=1e-12, atol=1e-14)
+    assert_allclose(together.white, concatenated.white, rtol=1e-12, atol=1e-14)
+    mean, _ = dense_posterior(small_lattice, rows, cols, y)
+    assert_allclose(together.mean_lattice, mean, rtol=1e-9, atol=1e-12)

@@ -15,6 +15,7 @@ from msgutil.reference import REFERENCE_UTILITIES, DenseGP, reference_greedy_mov
 from msgutil.utility import (
     UTILITIES,
     Context,
+    Knowledge,
     Message,
     Teammate,
     action,
@@ -223,3 +224,43 @@ def test_utilities_do_not_mutate_models():
         fn(ctx, msg, own, mate)
     assert own.n == n_own and mate.model.n == n_mate and mate.cell == (4, 4)
     np.testing.assert_array_equal(mate.model.mean_lattice, mean)
+
+
+class NoExtend(LatticeGP):
+    """A model that fails the test if anything conditions on it."""
+
+    def extend_parts(self, parts):
+        raise AssertionError("conditioned although nobody read the model")
+
+
+def test_knowledge_conditions_only_when_read():
+    rng = np.random.default_rng(5)
+    msgs = [message_at(cell, rng) for cell in VALID[:3]]
+    unread = Knowledge(NoExtend(LATTICE))
+    for msg in msgs:
+        unread.receive(msg)  # filed, not conditioned on
+
+    known = Knowledge(LatticeGP(LATTICE))
+    for msg in msgs:
+        known.receive(msg)
+    model = known.model
+    assert model is known.model  # read twice, built once
+    one_by_one = LatticeGP(LATTICE)
+    for msg in msgs:
+        one_by_one = one_by_one.extend(msg.rows, msg.cols, msg.y)
+    np.testing.assert_array_equal(model.y, one_by_one.y)
+    rr, cc = np.nonzero(FIELD.valid_points())
+    np.testing.assert_allclose(model.mean_lattice, one_by_one.mean_lattice, rtol=1e-10, atol=1e-13)
+    np.testing.assert_allclose(model.variance(rr, cc), one_by_one.variance(rr, cc), rtol=1e-9, atol=1e-14)
+
+
+def test_knowledge_takes_over_the_model_a_utility_built():
+    rng = np.random.default_rng(6)
+    first, second = message_at(VALID[0], rng), message_at(VALID[1], rng)
+    mate = Teammate(VALID[2], model_of([VALID[3]], rng))
+    hypothetical = first.added_to(mate.model)  # as reward() builds it
+    mate.receive(first)
+    assert mate.model is hypothetical
+    mate.receive(second)
+    mate.receive(first)  # a message behind another one is filed: no stale take-over
+    assert mate.model.n == hypothetical.n + 2 * len(second.y)

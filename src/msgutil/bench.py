@@ -283,9 +283,9 @@ class StageTimer:
 
 # (label, what it wraps) for the report; the patch list is in ``instrumented``.
 STAGE_LABELS = {
-    "gp_extend": "LatticeGP.extend (GP update: block Cholesky growth)",
-    "gp_whitened": "LatticeGP.whitened (chol^-1 K(X, P), inside extend and variance)",
-    "gp_variance": "LatticeGP.variance",
+    "gp_extend": "LatticeGP.extend_parts (GP update: block Cholesky growth)",
+    "gp_whitened": "LatticeGP.whitened_sets (chol^-1 K(X, P), inside extend and variances)",
+    "gp_variance": "LatticeGP.variances",
     "gp_mean_lattice": "LatticeGP.mean_lattice (whole-lattice posterior mean)",
     "objective": "Objective.value + Objective.se",
     "objective_quantile_se": "objective.quantile_se (KDE at |Q| points)",
@@ -301,9 +301,9 @@ PRIMARY_STAGES = ("gp_extend", "objective", "planning", "utilities")
 def instrumented(timer: StageTimer):
     """Wrap the simulator's stage functions with timer for the duration; restores the originals."""
     patches = [
-        (gp.LatticeGP, "extend", "gp_extend"),
-        (gp.LatticeGP, "whitened", "gp_whitened"),
-        (gp.LatticeGP, "variance", "gp_variance"),
+        (gp.LatticeGP, "extend_parts", "gp_extend"),
+        (gp.LatticeGP, "whitened_sets", "gp_whitened"),
+        (gp.LatticeGP, "variances", "gp_variance"),
         (objective.Objective, "value", "objective"),
         (objective.Objective, "se", "objective"),
         (objective, "quantile_se", "objective_quantile_se"),

@@ -166,10 +166,19 @@ class LatticeGP:
 
     def extend(self, rows: np.ndarray, cols: np.ndarray, y: np.ndarray) -> LatticeGP:
         """A new model with m more observations (rows, cols, y: (m,)); self is unchanged."""
+        return self.extend_parts([(rows, cols, y)])
+
+    def extend_parts(self, parts) -> LatticeGP:
+        """A new model with the observations of every part (rows, cols, y: (m_p,)) in one block.
+
+        L^-1 K(X, part) is looked up or derived per part (``whitened_sets``);
+        self is unchanged.
+        """
         lat, hyp = self.lattice, self.lattice.hyper
-        rows, cols, y = np.asarray(rows), np.asarray(cols), np.asarray(y, dtype=float)
+        parts = [(np.asarray(r), np.asarray(c), np.asarray(v, dtype=float)) for r, c, v in parts]
+        rows, cols, y = (np.concatenate(column) for column in zip(*parts))
         k_new = lat.kernel(rows, cols, rows, cols) + hyp.noise_var * np.eye(len(y))
-        cross = self.whitened(rows, cols)  # (n, m) = L^-1 K(X, new)
+        cross = np.hstack(self.whitened_sets([(r, c) for r, c, _ in parts]))  # (n, m) = L^-1 K(X, new)
         corner = cholesky(k_new - cross.T @ cross, lower=True, check_finite=False)
         resid = y - hyp.mean - cross.T @ self.white
         return LatticeGP(

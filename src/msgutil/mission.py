@@ -21,7 +21,7 @@ from msgutil.network import delivered, p_estimated
 from msgutil.objective import Objective
 from msgutil.planner import Grid, plan
 from msgutil.streams import stream
-from msgutil.utility import Context, Message, Teammate, decide, expected_utility, get_utility, threshold_for
+from msgutil.utility import Context, Knowledge, Message, Teammate, decide, expected_utility, get_utility, threshold_for
 
 MAX_LAUNCH_DRAWS = 10_000
 
@@ -54,14 +54,14 @@ class MissionSpec:
         )
 
 
-@dataclass
-class Robot:
-    """A robot's true cell, own GP (first-hand + received data) and beliefs of teammates."""
+class Robot(Knowledge):
+    """A robot's true cell, own GP (first-hand + received data), beliefs of teammates and path."""
 
-    cell: tuple[int, int]
-    model: LatticeGP
-    mates: dict[int, Teammate]
-    path: list[tuple[int, int]]
+    def __init__(self, cell: tuple[int, int], model: LatticeGP, mates: dict[int, Teammate]):
+        super().__init__(model)
+        self.cell = cell
+        self.mates = mates
+        self.path = [cell]
 
 
 @dataclass
@@ -160,7 +160,7 @@ def run_mission(
     starts = launch_cells(field.cell_valid, spec.n_robots, spec.spread_alpha, seed)
     n = spec.n_robots
     robots = [
-        Robot(starts[i], prior, {j: Teammate(starts[j], prior) for j in range(n) if j != i}, [starts[i]])
+        Robot(starts[i], prior, {j: Teammate(starts[j], prior) for j in range(n) if j != i})
         for i in range(n)
     ]
     firsthand = []
@@ -191,7 +191,7 @@ def run_mission(
             values = np.array([fn(ctx, msg, me.model, me.mates[j]) for j in mates])
             row[f"U_{name}"] = expected_utility(values, p_est) if mates else math.nan
 
-        me.model = msg.added_to(me.model)
+        me.receive(msg)
         reached = []
         if send:
             for j in mates:
@@ -200,12 +200,11 @@ def run_mission(
                 got_it = delivered(stream(seed, "comms", t, i, j).random(), distance, spec.eta, spec.radius_m)
                 if got_it:
                     reached.append(j)
-                    other.model = msg.added_to(other.model)
-                    belief = other.mates[i]
-                    belief.cell = me.cell
-                    belief.model = msg.added_to(belief.model)
+                    other.receive(msg)
+                    other.mates[i].cell = me.cell
+                    other.mates[i].receive(msg)
                 if (got_it if handshake else distance <= spec.radius_m):
-                    me.mates[j].model = msg.added_to(me.mates[j].model)
+                    me.mates[j].receive(msg)
             attempted += len(mates)
             successful += len(reached)
         row.update(

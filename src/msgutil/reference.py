@@ -47,7 +47,7 @@ class DenseGP:
     """Exact GP posterior by scikit-learn, refitted on all data at every ``extend``.
 
     Same interface as :class:`msgutil.gp.LatticeGP`: ``n``, ``rows``, ``cols``,
-    ``y`` ((n,) lattice indices and observations), ``extend``, ``mean_lattice``
+    ``y`` ((n,) lattice indices and observations), ``extend``, ``extend_parts``, ``mean_lattice``
     ((ny, nx)), ``pooled_mean_lattice``, ``variance(rows, cols)`` and
     ``predict(rows, cols)``.
     Coordinates are metres, (x_m[col], y_m[row]).
@@ -84,6 +84,11 @@ class DenseGP:
             np.concatenate([self.cols, np.asarray(cols, dtype=np.intp)]),
             np.concatenate([self.y, np.asarray(y, dtype=float)]),
         )
+
+    def extend_parts(self, parts) -> DenseGP:
+        """A new model refitted on all data plus every part (rows, cols, y: (m_p,))."""
+        rows, cols, y = (np.concatenate(column) for column in zip(*parts))
+        return self.extend(rows, cols, y)
 
     @classmethod
     def pooled_mean_lattice(cls, lattice: Lattice, rows, cols, y) -> np.ndarray:

@@ -36,12 +36,42 @@ class Message:
         return self._added[model]
 
 
-@dataclass
-class Teammate:
+class Knowledge:
+    """A GP model and the messages conditioned on since it was last read.
+
+    ``receive`` only files a message; reading ``model`` conditions on everything
+    filed in one ``extend``. A belief that the method never reads (Always,
+    Never, Ego-reward) therefore costs nothing, and a robot takes the messages
+    of a round in one block. A message whose "model plus message" a utility
+    already built for the current model is taken over instead of filed.
+    """
+
+    def __init__(self, model: LatticeGP):
+        self._model = model
+        self._filed: list[Message] = []
+
+    def receive(self, msg: Message) -> None:
+        """Condition on msg from now on."""
+        if not self._filed and self._model in msg._added:
+            self._model = msg._added[self._model]
+        else:
+            self._filed.append(msg)
+
+    @property
+    def model(self) -> LatticeGP:
+        """The GP conditioned on every message received so far."""
+        if self._filed:
+            self._model = self._model.extend_parts([(m.rows, m.cols, m.y) for m in self._filed])
+            self._filed = []
+        return self._model
+
+
+class Teammate(Knowledge):
     """What robot i believes of teammate j: last known cell g^j and the GP over M^j."""
 
-    cell: tuple[int, int]
-    model: LatticeGP
+    def __init__(self, cell: tuple[int, int], model: LatticeGP):
+        super().__init__(model)
+        self.cell = cell
 
 
 @dataclass(frozen=True)
