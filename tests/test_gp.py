@@ -281,3 +281,20 @@ def test_extend_parts_equals_extending_by_their_concatenation(small_lattice):
     assert_allclose(together.white, concatenated.white, rtol=1e-12, atol=1e-14)
     mean, _ = dense_posterior(small_lattice, rows, cols, y)
     assert_allclose(together.mean_lattice, mean, rtol=1e-9, atol=1e-12)
+
+
+def test_whitened_continues_from_a_grandparents_memo(small_lattice, monkeypatch):
+    """L^-1 K(X, P) known to an ancestor two generations up is continued, not re-solved, and is exact."""
+    rng = np.random.default_rng(13)
+    rows, cols, y = random_data(rng, small_lattice, 15)
+    target = (np.array([1, 2, 3]), np.array([4, 4, 5]))
+    grandparent = LatticeGP(small_lattice).extend(rows[:7], cols[:7], y[:7])
+    grandparent.whitened(*target)
+    child = grandparent.extend(rows[7:11], cols[7:11], y[7:11]).extend(rows[11:], cols[11:], y[11:])
+    asked = []
+    kernel = Lattice.kernel
+    monkeypatch.setattr(Lattice, "kernel", lambda self, *args: asked.append(len(args[0])) or kernel(self, *args))
+    got = child.whitened(*target)
+    assert asked == [child.n - grandparent.n]  # only the rows added since the grandparent
+    assert_allclose(got, np.linalg.solve(child.chol, kernel(small_lattice, child.rows, child.cols, *target)),
+                    rtol=1e-10, atol=1e-13)

@@ -22,6 +22,8 @@ from scipy.sparse.linalg import LinearOperator, cg
 
 # Relative residual at which the pooled model's conjugate-gradient solve stops.
 POOLED_CG_RTOL = 1e-14
+# How many generations of ancestors' L^-1 K(X, P) memos a model derives from.
+ANCESTOR_MEMOS = 6
 
 
 @dataclass(frozen=True)
@@ -94,10 +96,11 @@ class LatticeGP:
     O(n m) memory instead of copying an (n, n) factor.
     white: (n,) = L^-1 (y - mean).
     A model memoises L^-1 K(X, P) for the point sets P it was asked about; a
-    model made by ``extend`` derives its own from its parent's in O(n m |P|).
+    model made by ``extend`` derives its own from the nearest of its
+    ANCESTOR_MEMOS ancestors that knew P, in O(n m |P|) for the m rows added since.
     """
 
-    def __init__(self, lattice: Lattice, rows=None, cols=None, y=None, blocks=(), white=None, parent=None):
+    def __init__(self, lattice: Lattice, rows=None, cols=None, y=None, blocks=(), white=None, ancestors=()):
         self.lattice = lattice
         self.rows = np.zeros(0, dtype=np.intp) if rows is None else rows
         self.cols = np.zeros(0, dtype=np.intp) if cols is None else cols
@@ -105,8 +108,8 @@ class LatticeGP:
         self.blocks = blocks
         self.white = np.zeros(0) if white is None else white
         self._whitened: dict = {}
-        # the parent's memo when made by extend; keeps no reference to the parent itself
-        self._parent_whitened = parent
+        # the memos of the nearest ancestors, parent first; keeps no reference to the models themselves
+        self._ancestor_whitened = ancestors
 
     @property
     def n(self) -> int:
@@ -123,14 +126,23 @@ class LatticeGP:
             out[start:stop, start:stop] = corner
         return out
 
-    def _forward(self, rhs: np.ndarray) -> np.ndarray:
-        """L^-1 rhs for rhs (n, p), by block forward substitution."""
-        out = np.empty_like(rhs)
+    def _forward(self, rows: np.ndarray, cols: np.ndarray, known: np.ndarray | None = None) -> np.ndarray:
+        """(n, m) L^-1 K(X, P) for P = (rows, cols), by block forward substitution.
+
+        known: its first rows if already solved (an ancestor's memo); only the
+        blocks after them are substituted.
+        """
+        done = 0 if known is None else len(known)
+        out = np.empty((self.n, len(rows)))
+        if done:
+            out[:done] = known
+        rhs = self.lattice.kernel(self.rows[done:], self.cols[done:], rows, cols)  # (n - done, m)
         for lower, corner in self.blocks:
             start, stop = lower.shape[1], lower.shape[1] + len(corner)
-            out[start:stop] = solve_triangular(
-                corner, rhs[start:stop] - lower @ out[:start], lower=True, check_finite=False
-            )
+            if start >= done:
+                out[start:stop] = solve_triangular(
+                    corner, rhs[start - done:stop - done] - lower @ out[:start], lower=True, check_finite=False
+                )
         return out
 
     def whitened(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
@@ -140,25 +152,22 @@ class LatticeGP:
     def whitened_sets(self, point_sets) -> list[np.ndarray]:
         """[(n, m_s)] L^-1 K(X, P_s) for point sets P_s = (rows, cols), each memoised.
 
-        A set the parent knew is derived from the parent's in O(n m |P_s|); the
-        remaining sets share one block forward substitution.
+        A set a recent ancestor knew is continued from its rows; the remaining
+        sets share one block forward substitution.
         """
         keys = [(rows.tobytes(), cols.tobytes()) for rows, cols in point_sets]
         missing = {}
         for key, (rows, cols) in zip(keys, point_sets):
             if key in self._whitened or key in missing:
                 continue
-            above = self._parent_whitened.get(key) if self._parent_whitened is not None else None
-            if above is None:
+            known = next((memo[key] for memo in self._ancestor_whitened if key in memo), None)
+            if known is None:
                 missing[key] = (rows, cols)
             else:
-                lower, corner = self.blocks[-1]
-                cross = self.lattice.kernel(self.rows[len(above):], self.cols[len(above):], rows, cols)
-                below = solve_triangular(corner, cross - lower @ above, lower=True, check_finite=False)
-                self._whitened[key] = np.vstack([above, below])
+                self._whitened[key] = self._forward(rows, cols, known)
         if missing:
             rows, cols = (np.concatenate(parts) for parts in zip(*missing.values()))
-            solved = self._forward(self.lattice.kernel(self.rows, self.cols, rows, cols))
+            solved = self._forward(rows, cols)
             ends = np.cumsum([len(r) for r, _ in missing.values()])
             for key, part in zip(missing, np.split(solved, ends[:-1], axis=1)):
                 self._whitened[key] = part
@@ -188,7 +197,7 @@ class LatticeGP:
             np.concatenate([self.y, y]),
             self.blocks + ((np.ascontiguousarray(cross.T), corner),),
             np.concatenate([self.white, solve_triangular(corner, resid, lower=True, check_finite=False)]),
-            parent=self._whitened,
+            ancestors=((self._whitened,) + self._ancestor_whitened)[:ANCESTOR_MEMOS],
         )
 
     @cached_property
