@@ -117,6 +117,23 @@ def test_pooled_mean_matches_cholesky_on_many_footprints():
     assert_allclose(LatticeGP.pooled_mean_lattice(lat, rows, cols, y), chol, rtol=1e-9, atol=1e-12)
 
 
+def test_pooled_mean_of_data_at_the_prior_mean_is_the_prior(small_lattice):
+    rows, cols = np.array([0, 3, 3]), np.array([2, 5, 5])
+    y = np.full(3, small_lattice.hyper.mean)
+    pooled = LatticeGP.pooled_mean_lattice(small_lattice, rows, cols, y)
+    assert_array_equal(pooled, np.full(small_lattice.shape, small_lattice.hyper.mean))
+    assert not pooled.flags.writeable
+
+
+def test_memo_keys_tell_point_sets_of_other_dtypes_and_lengths_apart(small_lattice):
+    gp = LatticeGP(small_lattice).extend(np.array([1, 4]), np.array([2, 6]), np.array([0.3, 0.5]))
+    one = gp.variance(np.array([1], dtype=np.int64), np.array([5], dtype=np.int64))
+    two = gp.variance(np.array([1, 0], dtype=np.int32), np.array([5, 0], dtype=np.int32))
+    assert len(one) == 1 and len(two) == 2
+    assert_allclose(two[0], one[0], rtol=1e-12)
+    assert_allclose(two[1], gp.variance(np.array([0]), np.array([0]))[0], rtol=1e-12)
+
+
 def test_pooled_mean_without_convergence_raises(monkeypatch, small_lattice):
     monkeypatch.setattr("msgutil.gp.cg", lambda *args, **kwargs: (np.zeros(3), 30))
     with pytest.raises(RuntimeError, match="conjugate gradients"):
@@ -253,7 +270,7 @@ def test_whitened_sets_equal_separate_solves(small_lattice):
     parent = LatticeGP(small_lattice).extend(rows[:8], cols[:8], y[:8])
     sets = [(np.array([0, 1, 2]), np.array([3, 3, 4])), (np.array([5, 6]), np.array([1, 2])),
             (np.array([4]), np.array([4]))]
-    parent.whitened(*sets[1])  # known to the parent: the child derives it
+    parent.whitened(*sets[1])  # known to the parent: the child continues it
     child = parent.extend(rows[8:], cols[8:], y[8:])
     together = child.whitened_sets(sets + [sets[0]])
     chol = child.chol

@@ -256,11 +256,23 @@ def test_knowledge_conditions_only_when_read():
 
 def test_knowledge_takes_over_the_model_a_utility_built():
     rng = np.random.default_rng(6)
-    first, second = message_at(VALID[0], rng), message_at(VALID[1], rng)
+    first = message_at(VALID[0], rng)
     mate = Teammate(VALID[2], model_of([VALID[3]], rng))
-    hypothetical = first.added_to(mate.model)  # as reward() builds it
+    before = mate.model
+    hypothetical = first.added_to(before)  # as reward() builds it
     mate.receive(first)
     assert mate.model is hypothetical
+
+
+def test_knowledge_never_takes_over_past_filed_messages():
+    """A message behind a filed one is filed too, even if "model plus message" exists: nothing is dropped."""
+    rng = np.random.default_rng(7)
+    first, second = message_at(VALID[0], rng), message_at(VALID[1], rng)
+    before = model_of([VALID[3]], rng)
+    first.added_to(before)
+    mate = Teammate(VALID[2], before)
     mate.receive(second)
-    mate.receive(first)  # a message behind another one is filed: no stale take-over
-    assert mate.model.n == hypothetical.n + 2 * len(second.y)
+    mate.receive(first)
+    model = mate.model
+    assert model.n == before.n + len(second.y) + len(first.y)
+    np.testing.assert_array_equal(model.y, np.concatenate([before.y, second.y, first.y]))  # arrival order

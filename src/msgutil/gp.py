@@ -74,14 +74,14 @@ class Scatter:
         self.shape = (len(self.used_rows), len(self.used_cols))
         self.flat = np.ravel_multi_index((row_pos, col_pos), self.shape)
 
-    def __call__(self, z: np.ndarray) -> np.ndarray:
+    def sum_at(self, z: np.ndarray) -> np.ndarray:
         """(|R|, |C|) sums of z (n,) at each used (row, col); repeated points add up."""
         return np.bincount(self.flat, weights=z, minlength=self.shape[0] * self.shape[1]).reshape(self.shape)
 
 
 def _mean_update(lattice: Lattice, scatter: Scatter, alpha: np.ndarray) -> np.ndarray:
     """(ny, nx) K(X#, X) alpha for weights alpha (n,) at the scattered points."""
-    return lattice.hyper.signal_var * (lattice.Ky[:, scatter.used_rows] @ scatter(alpha)
+    return lattice.hyper.signal_var * (lattice.Ky[:, scatter.used_rows] @ scatter.sum_at(alpha)
                                        @ lattice.Kx[:, scatter.used_cols].T)
 
 
@@ -129,8 +129,8 @@ class LatticeGP:
     def _forward(self, rows: np.ndarray, cols: np.ndarray, known: np.ndarray | None = None) -> np.ndarray:
         """(n, m) L^-1 K(X, P) for P = (rows, cols), by block forward substitution.
 
-        known: its first rows if already solved (an ancestor's memo); only the
-        blocks after them are substituted.
+        known: (d, m) its first d rows if already solved (an ancestor's memo, so d
+        is a block boundary); only the blocks after them are substituted.
         """
         done = 0 if known is None else len(known)
         out = np.empty((self.n, len(rows)))
@@ -155,6 +155,7 @@ class LatticeGP:
         A set a recent ancestor knew is continued from its rows; the remaining
         sets share one block forward substitution.
         """
+        point_sets = [(np.asarray(rows, dtype=np.intp), np.asarray(cols, dtype=np.intp)) for rows, cols in point_sets]
         keys = [(rows.tobytes(), cols.tobytes()) for rows, cols in point_sets]
         missing = {}
         for key, (rows, cols) in zip(keys, point_sets):
@@ -223,9 +224,9 @@ class LatticeGP:
         out.flags.writeable = False
         return out
 
-    @classmethod
-    def pooled_mean_lattice(cls, lattice: Lattice, rows, cols, y) -> np.ndarray:
-        """(ny, nx) posterior mean of the GP on all of (rows, cols, y: (n,)) at once (eq. 11).
+    @staticmethod
+    def pooled_mean_lattice(lattice: Lattice, rows, cols, y) -> np.ndarray:
+        """(ny, nx) read-only posterior mean of the GP on all of (rows, cols, y: (n,)) at once (eq. 11).
 
         Solves (K + noise I) alpha = y - mean by conjugate gradients with the
         product K z = s^2 Ky[R, R] Z Kx[C, C]^T (Z the scatter of z onto the
@@ -240,14 +241,16 @@ class LatticeGP:
         kx_t = lattice.Kx[np.ix_(scatter.used_cols, scatter.used_cols)].T
 
         def k_plus_noise(z: np.ndarray) -> np.ndarray:
-            return (ky @ scatter(z) @ kx_t).ravel()[scatter.flat] + hyp.noise_var * z
+            return (ky @ scatter.sum_at(z) @ kx_t).ravel()[scatter.flat] + hyp.noise_var * z
 
         n = len(y)
         alpha, info = cg(LinearOperator((n, n), k_plus_noise), y - hyp.mean, rtol=POOLED_CG_RTOL, atol=0.0,
                          maxiter=10 * n)
         if info != 0:
             raise RuntimeError(f"pooled GP: conjugate gradients did not reach rtol {POOLED_CG_RTOL} in {info} steps")
-        return np.full(lattice.shape, hyp.mean) + _mean_update(lattice, scatter, alpha)
+        out = np.full(lattice.shape, hyp.mean) + _mean_update(lattice, scatter, alpha)
+        out.flags.writeable = False
+        return out
 
     def variance(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         """(m,) posterior variance of the latent field at lattice points (rows, cols: (m,))."""

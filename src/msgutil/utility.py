@@ -35,12 +35,16 @@ class Message:
             self._added[model] = model.extend(self.rows, self.cols, self.y)
         return self._added[model]
 
+    def built_on(self, model: LatticeGP) -> LatticeGP | None:
+        """``added_to(model)`` if somebody already built it, else None."""
+        return self._added.get(model)
+
 
 class Knowledge:
     """A GP model and the messages conditioned on since it was last read.
 
     ``receive`` only files a message; reading ``model`` conditions on everything
-    filed in one ``extend``. A belief that the method never reads (Always,
+    filed, in arrival order, in one ``extend_parts`` block. A belief that the method never reads (Always,
     Never, Ego-reward) therefore costs nothing, and a robot takes the messages
     of a round in one block. A message whose "model plus message" a utility
     already built for the current model is taken over instead of filed.
@@ -52,10 +56,11 @@ class Knowledge:
 
     def receive(self, msg: Message) -> None:
         """Condition on msg from now on."""
-        if not self._filed and self._model in msg._added:
-            self._model = msg._added[self._model]
-        else:
+        built = None if self._filed else msg.built_on(self._model)
+        if built is None:
             self._filed.append(msg)
+        else:
+            self._model = built
 
     @property
     def model(self) -> LatticeGP:
