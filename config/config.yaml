@@ -64,5 +64,8 @@ experiment:
     seed: 0
     methods: [action, reward]
 
+output:
+  dir: results   # the committed tables and statistics are this configuration's
+
 compute:
   blas_threads: 1

@@ -15,3 +15,6 @@
 
 field:
   raster: ../shared/data/jasper_ridge/jasperRidge2_R198.img   # relative to the repo root
+
+output:
+  dir: results/jasper_ridge   # keeps the committed default results in results/ untouched

@@ -1,7 +1,10 @@
 # A small configuration for quick end-to-end runs and the pipeline tests:
 # a 10 x 10 grid with 3 x 3 footprints, 3 robots x 4 steps, 2 seeds (the
-# quantile sets are the defaults: config files merge mappings key by key). Use it on top of config/config.yaml:
-#   snakemake --cores 2 --configfile config/small.yaml
+# quantile sets are the defaults: config files merge mappings key by key), written to
+# results/small. Use it on top of config/config.yaml:
+#   snakemake --cores 2 --configfile config/config.yaml config/small.yaml
+output:
+  dir: results/small
 field:
   grid_cells: 10
   footprint: 3

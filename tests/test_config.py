@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from msgutil.config import ConfigError, deep_merge, load, schema, validate
+from msgutil.config import ConfigError, deep_merge, load, raster_path, schema, synthetic_scene_path, validate
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG_YAML = ROOT / "config" / "config.yaml"
@@ -30,7 +30,7 @@ def test_defaults_equal_shipped_config_yaml():
 def test_defaults_are_complete_and_paper_values():
     cfg = validate({})
     assert set(cfg) == {
-        "field", "scene", "sensor", "gp", "mission", "network", "thresholds", "experiment", "compute"
+        "field", "scene", "sensor", "gp", "mission", "network", "thresholds", "experiment", "output", "compute"
     }
     assert cfg["mission"]["n_robots"] == 4
     assert cfg["mission"]["budget"] == 10
@@ -296,3 +296,19 @@ def test_command_line_strings_are_parsed_to_the_schema_types():
     assert validate({"field": {"raster": "123"}})["field"]["raster"] == "123"
     with pytest.raises(ConfigError, match="mission.budget"):
         validate({"mission": {"budget": "twenty"}})
+
+
+def test_outputs_and_the_synthetic_scene_go_to_output_dir():
+    assert validate(None)["output"]["dir"] == "results"
+    config = validate({"output": {"dir": "results/mine"}})
+    assert synthetic_scene_path(config) == "results/mine/scene/synthetic_lake.tif"
+    assert raster_path(config) == synthetic_scene_path(config)
+    assert raster_path(validate({"field": {"raster": "x.tif"}, "output": {"dir": "elsewhere"}})) == "x.tif"
+    with pytest.raises(ConfigError, match="output.dir"):
+        validate({"output": {"dir": ""}})
+
+
+def test_shipped_override_configs_write_beside_the_committed_results():
+    for name in ("small.yaml", "jasper_ridge.yaml"):
+        out = load(ROOT / "config" / "config.yaml", ROOT / "config" / name)["output"]["dir"]
+        assert out.startswith("results/") and out != "results", name

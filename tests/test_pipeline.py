@@ -14,6 +14,7 @@ from msgutil.field import Field
 ROOT = Path(__file__).resolve().parents[1]
 JASPER = ROOT.parent / "shared" / "data" / "jasper_ridge" / "jasperRidge2_R198.img"
 SMALL = ["--configfile", "config/config.yaml", "config/small.yaml"]
+SMALL_OUT = "results/small"  # output.dir of config/small.yaml
 COMMITTED = ["tables/comms.csv", "tables/comms.md", "tables/comms.tex", "stats/handshake_wilcoxon.json"]
 
 pytestmark = pytest.mark.pipeline
@@ -86,22 +87,23 @@ def test_unknown_key_fails_naming_it(tmp_path):
 
 def test_field_stage_alone(tmp_path):
     cwd = workdir(tmp_path)
-    snakemake(cwd, "results/field/field.npz", "--cores", "2", "--quiet", *SMALL)
-    field = Field.load(cwd / "results/field/field.npz")
+    snakemake(cwd, f"{SMALL_OUT}/field/field.npz", "--cores", "2", "--quiet", *SMALL)
+    field = Field.load(cwd / SMALL_OUT / "field/field.npz")
     assert field.values.shape == (30, 30)
-    assert (cwd / "results/field/field.png").stat().st_size > 0
-    assert not (cwd / "results/cells").exists()
+    assert (cwd / SMALL_OUT / "field/field.png").stat().st_size > 0
+    assert not (cwd / SMALL_OUT / "cells").exists()
+    assert [p.name for p in (cwd / "results").iterdir()] == ["small"]  # output.dir holds everything
 
 
 def test_small_replication_is_identical_with_one_and_two_cores(small_runs):
     for name in COMMITTED:
-        two = (small_runs["2"] / "results" / name).read_bytes()
-        one = (small_runs["1"] / "results" / name).read_bytes()
+        two = (small_runs["2"] / SMALL_OUT / name).read_bytes()
+        one = (small_runs["1"] / SMALL_OUT / name).read_bytes()
         assert two == one, name
 
 
 def test_small_replication_table_counts(small_runs):
-    table = pd.read_csv(small_runs["2"] / "results/tables/comms.csv", index_col="method")
+    table = pd.read_csv(small_runs["2"] / SMALL_OUT / "tables/comms.csv", index_col="method")
     steps, receivers = 3 * 4, 3 - 1
     assert table.loc["Always", "attempted_mean"] == steps * receivers
     assert table.loc["Always", "attempted_sd"] == 0
@@ -110,7 +112,7 @@ def test_small_replication_table_counts(small_runs):
 
 
 def test_small_replication_outputs_exist(small_runs):
-    results = small_runs["2"] / "results"
+    results = small_runs["2"] / SMALL_OUT
     figures = ["tradeoff", "cumulative_load", "transmissions", "rmse", "example_paths", "handshake",
                "thresholds", "rulegraph"]
     for name in figures:
@@ -134,10 +136,10 @@ def test_an_interrupted_run_recomputes_only_the_unfinished_cell(small_runs):
     """As if stopped after all cells but one: one cell and everything after the cells missing."""
     cwd = small_runs["1"]
     for stage in ("collected", "tables", "stats", "figures"):
-        shutil.rmtree(cwd / "results" / stage)
-    (cwd / "results/replication.md").unlink()
+        shutil.rmtree(cwd / SMALL_OUT / stage)
+    (cwd / SMALL_OUT / "replication.md").unlink()
     for suffix in (".json", ".steps.csv"):
-        (cwd / f"results/cells/extrema/action/handshake/seed1{suffix}").unlink()
+        (cwd / SMALL_OUT / f"cells/extrema/action/handshake/seed1{suffix}").unlink()
     counts = planned_jobs(snakemake(cwd, "-n", "--cores", "2", *SMALL))
     assert counts["simulate"] == 1
     assert counts["collect"] == 1

@@ -15,7 +15,6 @@ import jsonschema
 import yaml
 
 SCHEMA_RESOURCE = "data/config.schema.yaml"
-DEFAULT_SCENE = "results/scene/synthetic_lake.tif"
 
 
 class ConfigError(ValueError):
@@ -155,6 +154,11 @@ def load(*paths: str | Path) -> dict:
     return validate(merged)
 
 
+def synthetic_scene_path(config: dict) -> str:
+    """Where rule `scene` writes the synthetic lake scene (under output.dir)."""
+    return f"{config['output']['dir']}/scene/synthetic_lake.tif"
+
+
 def raster_path(config: dict) -> str:
     """The raster the field stage reads: field.raster, or the generated synthetic scene."""
-    return config["field"]["raster"] or DEFAULT_SCENE
+    return config["field"]["raster"] or synthetic_scene_path(config)

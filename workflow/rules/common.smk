@@ -3,7 +3,7 @@ import os
 
 from snakemake.exceptions import WorkflowError
 
-from msgutil.config import DEFAULT_SCENE, ConfigError, raster_path, validate
+from msgutil.config import ConfigError, raster_path, synthetic_scene_path, validate
 from msgutil.experiment import cells
 
 try:
@@ -19,7 +19,8 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ[_var] = str(config["compute"]["blas_threads"])
 
 ENV = "../envs/msgutil.yaml"
-RESULTS = "results"
+RESULTS = config["output"]["dir"]
+SCENE = synthetic_scene_path(config)
 RASTER = raster_path(config)
 FIELD = f"{RESULTS}/field/field.npz"
 FIELD_PNG = f"{RESULTS}/field/field.png"

@@ -3,7 +3,7 @@
 
 rule scene:
     output:
-        DEFAULT_SCENE,
+        SCENE,
     log:
         f"{RESULTS}/logs/scene.log",
     conda:

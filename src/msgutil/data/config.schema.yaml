@@ -214,6 +214,20 @@ properties:
             type: array
             items: {enum: [action, always, ego_reward, never, reward]}
             default: [action, reward]
+  output:
+    description: Where the pipeline writes.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      dir:
+        description: >
+          Directory (relative to the working directory) for every output of the
+          pipeline. The committed tables and statistics are those of the default
+          configuration in `results`; give other configurations their own directory.
+        type: string
+        minLength: 1
+        default: results
   compute:
     type: object
     additionalProperties: false
