@@ -1,6 +1,7 @@
 """Table I, percent changes, the handshake Wilcoxon test, writers and step series."""
 
 import json
+import math
 
 import numpy as np
 import pandas as pd
@@ -133,6 +134,16 @@ def test_direction_ignores_exact_ties_from_always():
     stats = analysis.handshake_wilcoxon(_handshake_cells([0, 0, 0, 0, -1.0, -2.0, 0.5]))
     assert stats["median_difference"] == 0.0
     assert stats["direction"] == "handshake lower"
+
+
+@pytest.mark.filterwarnings("ignore:invalid value encountered:RuntimeWarning")  # scipy's z for all ties
+def test_all_pairs_tied_leave_the_non_zero_median_undefined(tmp_path):
+    stats = analysis.handshake_wilcoxon(_handshake_cells([0.0, 0.0, 0.0]))
+    assert stats["n_zero_differences"] == 3 and stats["median_difference"] == 0.0
+    assert math.isnan(stats["median_nonzero_difference"])
+    assert stats["direction"] == "no difference"
+    analysis.write_json(stats, tmp_path / "stats.json")
+    assert json.loads((tmp_path / "stats.json").read_text())["median_nonzero_difference"] is None
 
 
 def test_write_json_is_stable_and_rounded(tmp_path):

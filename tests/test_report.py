@@ -84,6 +84,9 @@ def test_undefined_wilcoxon_is_not_evaluable_and_printed_as_na(reported):
     """All paired differences zero: scipy's p is NaN, stored as JSON null."""
     stats = _stats(direction="no difference")
     stats["wilcox"] = {"T": 0.0, "r_plus": 0.0, "r_minus": 0.0, "p": None}
+    stats["median_difference"], stats["median_nonzero_difference"] = 0.0, None
     table = report.reported_table(reported)
     assert _verdicts(reported, table, stats)["handshake"] == report.NOT_EVALUABLE
-    assert "| wilcox | 0 | 0 | 0 | n/a |" in report.build_report(reported, table, stats, {})
+    text = report.build_report(reported, table, stats, {})
+    assert "| wilcox | 0 | 0 | 0 | n/a |" in text
+    assert "0 over all pairs, n/a over non-zero pairs (no difference)" in text

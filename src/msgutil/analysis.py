@@ -236,7 +236,7 @@ def handshake_wilcoxon(cells: pd.DataFrame) -> dict:
     y = pairs["rmse_no_handshake"].to_numpy(dtype=float)
     d = x - y
     nonzero = d[d != 0]
-    median_nonzero = float(np.median(nonzero)) if len(nonzero) else 0.0
+    median_nonzero = float(np.median(nonzero)) if len(nonzero) else math.nan  # JSON null: no such pair
     out = {
         "n_pairs": len(d),
         "n_zero_differences": int(np.sum(d == 0)),

@@ -215,8 +215,8 @@ def _wilcoxon_section(reported: dict, stats: dict) -> list[str]:
         "",
         f"Headline: {stats['headline']}. {stats['note']}",
         "",
-        f"Median paired difference (with - without): {stats['median_difference']:.4g} over all "
-        f"pairs, {stats['median_nonzero_difference']:.4g} over non-zero pairs "
+        f"Median paired difference (with - without): {format_number(stats['median_difference'], '.4g')} "
+        f"over all pairs, {format_number(stats['median_nonzero_difference'], '.4g')} over non-zero pairs "
         f"({stats['direction']}); per method: {by_method}. "
         f"Significant at 0.05: {'yes' if stats['significant_at_0.05'] else 'no'}.",
         "",
