@@ -142,14 +142,14 @@ def test_all_pairs_tied_leave_the_non_zero_median_undefined(tmp_path):
     assert stats["n_zero_differences"] == 3 and stats["median_difference"] == 0.0
     assert math.isnan(stats["median_nonzero_difference"])
     assert stats["direction"] == "no difference"
-    analysis.write_json(stats, tmp_path / "stats.json")
+    analysis.write_rounded_json(stats, tmp_path / "stats.json")
     assert json.loads((tmp_path / "stats.json").read_text())["median_nonzero_difference"] is None
 
 
-def test_write_json_is_stable_and_rounded(tmp_path):
+def test_write_rounded_json_is_stable_and_rounded(tmp_path):
     obj = {"b": 0.1 + 0.2, "a": [np.float64(1 / 3), np.int64(2), np.bool_(True)], "c": float("nan")}
-    analysis.write_json(obj, tmp_path / "one.json")
-    analysis.write_json(dict(reversed(list(obj.items()))), tmp_path / "two.json")
+    analysis.write_rounded_json(obj, tmp_path / "one.json")
+    analysis.write_rounded_json(dict(reversed(list(obj.items()))), tmp_path / "two.json")
     text = (tmp_path / "one.json").read_text()
     assert text == (tmp_path / "two.json").read_text()
     data = json.loads(text)

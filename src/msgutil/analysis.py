@@ -293,7 +293,7 @@ def format_number(value, spec: str = "g") -> str:
     return format(value, spec)
 
 
-def write_json(obj, path) -> None:
+def write_rounded_json(obj, path) -> None:
     """Write ``obj`` as byte-stable JSON: sorted keys, rounded floats, NaN/inf as null."""
     text = json.dumps(_json_ready(obj), sort_keys=True, indent=2, allow_nan=False)
     Path(path).write_text(text + "\n")

@@ -118,7 +118,7 @@ def table(cells_parquet, out_csv, out_md, out_tex) -> None:
 
 def stats(cells_parquet, out_json) -> None:
     """The handshake Wilcoxon test from the collected cells."""
-    analysis.write_json(analysis.handshake_wilcoxon(pd.read_parquet(cells_parquet)), out_json)
+    analysis.write_rounded_json(analysis.handshake_wilcoxon(pd.read_parquet(cells_parquet)), out_json)
 
 
 def figure(name: str, inputs, stem, example: dict | None = None) -> None:
