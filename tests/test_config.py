@@ -312,3 +312,14 @@ def test_shipped_override_configs_write_beside_the_committed_results():
     for name in ("small.yaml", "jasper_ridge.yaml"):
         out = load(ROOT / "config" / "config.yaml", ROOT / "config" / name)["output"]["dir"]
         assert out.startswith("results/") and out != "results", name
+
+
+def test_a_null_quantile_set_is_removed_after_merging(tmp_path):
+    override = tmp_path / "only_extrema.yaml"
+    override.write_text(yaml.safe_dump({"experiment": {"quantile_sets": {"quartiles": None, "median_extrema": None}}}))
+    config = load(CONFIG_YAML, override)
+    assert config["experiment"]["quantile_sets"] == {"extrema": [0.9, 0.95, 0.99]}
+    with pytest.raises(ConfigError, match="example_paths.quantile_set"):
+        validate({"experiment": {"quantile_sets": {"extrema": None, "mine": [0.5]}}})
+    with pytest.raises(ConfigError, match="experiment.quantile_sets: every set is null"):
+        validate({"experiment": {"quantile_sets": {"extrema": None}}})

@@ -108,6 +108,8 @@ def validate(config: dict) -> dict:
     errors = sorted(_Validator(schema()).iter_errors(config), key=lambda e: list(e.absolute_path))
     if errors:
         raise ConfigError(_describe(errors[0]))
+    sets = config["experiment"]["quantile_sets"]
+    config["experiment"]["quantile_sets"] = {name: q for name, q in sets.items() if q is not None}
     _check_semantics(config)
     return config
 
@@ -115,6 +117,8 @@ def validate(config: dict) -> dict:
 def _check_semantics(config: dict) -> None:
     """Rules JSON Schema cannot express."""
     exp = config["experiment"]
+    if not exp["quantile_sets"]:
+        raise ConfigError("config key experiment.quantile_sets: every set is null (removed); keep at least one")
     shared = sorted(set(exp["seeds"]) & set(exp["calibration_seeds"]))
     if shared:
         raise ConfigError(

@@ -168,12 +168,15 @@ properties:
         uniqueItems: true
         default: [action, always, ego_reward, never, reward]
       quantile_sets:
-        description: Named sets of quantiles of interest Q, each quantile in (0, 1).
+        description: >
+          Named sets of quantiles of interest Q, each quantile in (0, 1). A set given
+          as null is removed (config files merge key by key, so this is how an
+          override drops a default set).
         type: object
         minProperties: 1
         propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
         additionalProperties:
-          type: array
+          type: [array, "null"]
           minItems: 1
           uniqueItems: true
           items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
