@@ -52,7 +52,8 @@ def test_tiny_json_has_every_section(tiny_report):
     methods = set(report["fast"]["methods"])
     assert methods == {"action", "always", "ego_reward", "never", "reward"}
     assert set(report["stages"]["methods"]) == methods
-    assert set(report["reference"]["methods"]) == {"action"}
+    assert set(report["reference"]["methods"]) == methods
+    assert report["targets"]["speedup"]["value"] == report["reference"]["methods"]["action"]["speedup"]
     assert set(report["blas"]["alone"]) == {"1", "2"}
     assert set(report["blas"]["parallel_2_processes"]) == {"1", "2"}
     assert set(report["scaling"]["exponents"]) == {"always", "action"}

@@ -5,8 +5,10 @@ Sections of the JSON report (results/bench/bench.json, sorted keys):
 - ``machine``: CPU model, cores, library versions, BLAS (threadpoolctl), date, load average;
 - ``fast``: per-method median wall time of the default cell (``--repeats`` runs);
 - ``reference``: the reference implementation (msgutil.reference: scikit-learn
-  refit + dense prediction) on the same cells, the speed-up over the fast
-  median and whether it reproduced attempted/successful/paths exactly;
+  refit + dense prediction) on the same cells (every method unless
+  ``--reference-methods``), the speed-up over the fast median and whether it
+  reproduced attempted/successful/paths exactly; the speed-up target is judged
+  on the ``action`` cell;
 - ``stages``: one instrumented run per method, time in GP updates, objective,
   planning and utilities (inclusive times nest; ``self`` times partition);
 - ``scaling``: seconds per mission vs team size N and vs budget, and the
@@ -69,6 +71,9 @@ SCALING_METHODS = ("always", "action")
 SCALING_MAX_REPEATS = 3
 SCALING_ROW_BUDGET_S = 5.0
 BLAS_METHOD = "action"
+# The cell of the speed-up target: the paper's method, whose utility makes the reference
+# evaluate the objective (a refit plus a dense X# prediction) most often.
+SPEEDUP_METHOD = "action"
 BLAS_ENV = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "BLIS_NUM_THREADS")
 # Symlinked into the temporary directory of the DAG run (paths the workflow reads).
 DAG_LINKS = ("Snakefile", "workflow", "config", "paper", "data")
@@ -679,8 +684,11 @@ def evaluate_targets(report: dict) -> dict:
                               "value": worst, "pass": worst <= TARGETS["cell_median_s_max"]}
     ref = report.get("reference")
     if ref:
-        out["speedup"] = {"target": f"reference / fast >= {TARGETS['speedup_min']:.0f}x",
-                          "value": ref["speedup_min"], "pass": ref["speedup_min"] >= TARGETS["speedup_min"]}
+        runs = ref["methods"]
+        cell = SPEEDUP_METHOD if SPEEDUP_METHOD in runs else min(runs, key=lambda m: runs[m]["speedup"])
+        speedup = runs[cell]["speedup"]
+        out["speedup"] = {"target": f"reference / fast >= {TARGETS['speedup_min']:.0f}x on the {cell} cell",
+                          "value": speedup, "pass": speedup >= TARGETS["speedup_min"]}
         out["identical"] = {"target": "reference reproduces attempted/successful/paths",
                             "value": ref["identical"], "pass": bool(ref["identical"])}
     dag = report.get("dag")
@@ -773,7 +781,7 @@ def run_bench(args_ns, log=print) -> dict:
         sections.discard("dag")
     setup = load_setup(args_ns.tiny, args_ns.config, args_ns.field, args_ns.gp, args_ns.thresholds)
     methods = list(setup.config["experiment"]["methods"])
-    ref_methods = list(args_ns.reference_methods or ["action"])
+    ref_methods = list(args_ns.reference_methods or methods)
     unknown = sorted(set(ref_methods) - set(methods))
     if unknown:
         raise SystemExit(f"error: unknown reference method(s) {unknown}; valid: {', '.join(methods)}")
@@ -820,7 +828,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--thresholds", default=DEFAULT_THRESHOLDS)
     parser.add_argument("--repeats", type=int, help="fast runs per method (default 5; tiny 2)")
     parser.add_argument("--reference-methods", nargs="+", metavar="METHOD",
-                        help="methods to run on the slow reference (default: action)")
+                        help="methods to run on the slow reference (default: every method)")
     parser.add_argument("--dag", action=argparse.BooleanOptionalAction, default=None,
                         help="time the full default DAG (default: on, off with --tiny)")
     parser.add_argument("--sections", nargs="+", choices=SECTIONS, help="run only these sections (default all)")
