@@ -79,10 +79,13 @@ class Scatter:
         return np.bincount(self.flat, weights=z, minlength=self.shape[0] * self.shape[1]).reshape(self.shape)
 
 
-def _mean_update(lattice: Lattice, scatter: Scatter, alpha: np.ndarray) -> np.ndarray:
-    """(ny, nx) K(X#, X) alpha for weights alpha (n,) at the scattered points."""
-    return lattice.hyper.signal_var * (lattice.Ky[:, scatter.used_rows] @ scatter.sum_at(alpha)
-                                       @ lattice.Kx[:, scatter.used_cols].T)
+def _posterior_mean(lattice: Lattice, scatter: Scatter, alpha: np.ndarray) -> np.ndarray:
+    """(ny, nx) read-only m + K(X#, X) alpha for weights alpha (n,) at the scattered points."""
+    out = lattice.hyper.mean + lattice.hyper.signal_var * (
+        lattice.Ky[:, scatter.used_rows] @ scatter.sum_at(alpha) @ lattice.Kx[:, scatter.used_cols].T
+    )
+    out.flags.writeable = False
+    return out
 
 
 class LatticeGP:
@@ -217,12 +220,7 @@ class LatticeGP:
     @cached_property
     def mean_lattice(self) -> np.ndarray:
         """(ny, nx) posterior mean at every lattice point (read-only)."""
-        lat = self.lattice
-        out = np.full(lat.shape, lat.hyper.mean)
-        if self.n:
-            out += _mean_update(lat, Scatter(self.rows, self.cols), self.alpha)
-        out.flags.writeable = False
-        return out
+        return _posterior_mean(self.lattice, Scatter(self.rows, self.cols), self.alpha)
 
     @staticmethod
     def pooled_mean_lattice(lattice: Lattice, rows, cols, y) -> np.ndarray:
@@ -248,9 +246,7 @@ class LatticeGP:
                          maxiter=10 * n)
         if info != 0:
             raise RuntimeError(f"pooled GP: conjugate gradients did not reach rtol {POOLED_CG_RTOL} in {info} steps")
-        out = np.full(lattice.shape, hyp.mean) + _mean_update(lattice, scatter, alpha)
-        out.flags.writeable = False
-        return out
+        return _posterior_mean(lattice, scatter, alpha)
 
     def variance(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         """(m,) posterior variance of the latent field at lattice points (rows, cols: (m,))."""

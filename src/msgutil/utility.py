@@ -44,10 +44,11 @@ class Knowledge:
     """A GP model and the messages conditioned on since it was last read.
 
     ``receive`` only files a message; reading ``model`` conditions on everything
-    filed, in arrival order, in one ``extend_parts`` block. A belief that the method never reads (Always,
-    Never, Ego-reward) therefore costs nothing, and a robot takes the messages
-    of a round in one block. A message whose "model plus message" a utility
-    already built for the current model is taken over instead of filed.
+    filed, in arrival order, in one ``extend_parts`` block. A belief that the
+    method never reads (Always, Never, Ego-reward) therefore costs nothing, and a
+    robot takes the messages of a round in one block. A message whose "model plus
+    message" a utility already built for the current model is taken over instead
+    of filed.
     """
 
     def __init__(self, model: LatticeGP):
