@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from msgutil.config import ConfigError, deep_merge, load, raster_path, schema, synthetic_scene_path, validate
+from msgutil.config import ConfigError, deep_merge, load, output_path, raster_path, schema, validate
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG_YAML = ROOT / "config" / "config.yaml"
@@ -301,8 +301,9 @@ def test_command_line_strings_are_parsed_to_the_schema_types():
 def test_outputs_and_the_synthetic_scene_go_to_output_dir():
     assert validate(None)["output"]["dir"] == "results"
     config = validate({"output": {"dir": "results/mine"}})
-    assert synthetic_scene_path(config) == "results/mine/scene/synthetic_lake.tif"
-    assert raster_path(config) == synthetic_scene_path(config)
+    assert output_path(config, "scene") == "results/mine/scene/synthetic_lake.tif"
+    assert output_path(config, "thresholds") == "results/mine/calibration/thresholds.yaml"
+    assert raster_path(config) == output_path(config, "scene")
     assert raster_path(validate({"field": {"raster": "x.tif"}, "output": {"dir": "elsewhere"}})) == "x.tif"
     with pytest.raises(ConfigError, match="output.dir"):
         validate({"output": {"dir": ""}})

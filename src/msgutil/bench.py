@@ -50,6 +50,7 @@ import numpy as np
 from threadpoolctl import threadpool_info, threadpool_limits
 
 from msgutil import config as config_mod
+from msgutil.config import DEFAULT_CONFIG, OUTPUT_FILES, output_path
 from msgutil import experiment
 from msgutil import gp, mission, objective, planner, utility
 from msgutil.experiment import write_json
@@ -60,10 +61,6 @@ from msgutil.mission import launch_cells
 from msgutil.reference import run_reference_mission
 from msgutil.utility import THRESHOLD_NAMES, threshold_for
 
-DEFAULT_CONFIG = "config/config.yaml"
-DEFAULT_FIELD = "results/field/field.npz"
-DEFAULT_GP = "results/calibration/gp.yaml"
-DEFAULT_THRESHOLDS = "results/calibration/thresholds.yaml"
 DEFAULT_OUT = "results/bench/bench.json"
 QUANTILE_SET = "extrema"
 SEED = 0
@@ -156,15 +153,17 @@ def load_setup(tiny: bool, config_paths, field_path, gp_path, thresholds_path) -
              "thresholds": "config thresholds (fixed)"},
         )
     config = config_mod.load(*paths)
-    for label, path in (("field", field_path), ("gp", gp_path), ("thresholds", thresholds_path)):
+    given = {"field": field_path, "gp": gp_path, "thresholds": thresholds_path}
+    files = {label: str(path or output_path(config, label)) for label, path in given.items()}
+    for label, path in files.items():
         if not Path(path).exists():
             raise SystemExit(f"error: {label} file {path} not found; run `snakemake --cores 2 {path}` first")
     return Setup(
         config,
-        Field.load(field_path),
-        experiment.read_hyper(gp_path),
-        experiment.read_thresholds(thresholds_path),
-        {"config": paths, "field": str(field_path), "gp": str(gp_path), "thresholds": str(thresholds_path)},
+        Field.load(files["field"]),
+        experiment.read_hyper(files["gp"]),
+        experiment.read_thresholds(files["thresholds"]),
+        {"config": paths} | files,
     )
 
 
@@ -823,9 +822,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="tiny in-memory setting for CI/tests (no DAG; fixed config thresholds)")
     parser.add_argument("--out", default=DEFAULT_OUT, help=f"JSON report (default {DEFAULT_OUT})")
     parser.add_argument("--config", action="append", help=f"config YAML, repeatable (default {DEFAULT_CONFIG})")
-    parser.add_argument("--field", default=DEFAULT_FIELD)
-    parser.add_argument("--gp", default=DEFAULT_GP)
-    parser.add_argument("--thresholds", default=DEFAULT_THRESHOLDS)
+    for name in ("field", "gp", "thresholds"):
+        parser.add_argument(f"--{name}", help=f"default: <output.dir>/{OUTPUT_FILES[name]}")
     parser.add_argument("--repeats", type=int, help="fast runs per method (default 5; tiny 2)")
     parser.add_argument("--reference-methods", nargs="+", metavar="METHOD",
                         help="methods to run on the slow reference (default: every method)")

@@ -12,17 +12,17 @@ from threadpoolctl import threadpool_limits
 from msgutil import config as config_mod
 from msgutil import experiment
 from msgutil.field import Field
+from msgutil.config import DEFAULT_CONFIG, OUTPUT_FILES, output_path
 from msgutil.utility import UTILITIES, threshold_for
-
-DEFAULT_CONFIG = "config/config.yaml"
 
 
 def _hyper(args, config):
-    if Path(args.gp).exists():
-        return experiment.read_hyper(args.gp)
+    path = args.gp or output_path(config, "gp")
+    if Path(path).exists():
+        return experiment.read_hyper(path)
     if config["gp"]["source"] == "fixed":
         return experiment.hyper_from_config(config)
-    raise SystemExit(f"error: {args.gp} not found; run `snakemake --cores 2 {args.gp}` or set gp.source: fixed")
+    raise SystemExit(f"error: {path} not found; run `snakemake --cores 2 {path}` or set gp.source: fixed")
 
 
 def _threshold(args, config):
@@ -30,12 +30,13 @@ def _threshold(args, config):
         return args.threshold
     if args.method in ("always", "never"):
         return threshold_for(args.method, {})
-    if Path(args.thresholds).exists():
-        return threshold_for(args.method, experiment.read_thresholds(args.thresholds, args.quantiles))
+    path = args.thresholds or output_path(config, "thresholds")
+    if Path(path).exists():
+        return threshold_for(args.method, experiment.read_thresholds(path, args.quantiles))
     if config["thresholds"]["source"] == "fixed":
         return threshold_for(args.method, config["thresholds"])
     raise SystemExit(
-        f"error: {args.thresholds} not found; run `snakemake --cores 2 {args.thresholds}`, "
+        f"error: {path} not found; run `snakemake --cores 2 {path}`, "
         "pass --threshold, or set thresholds.source: fixed"
     )
 
@@ -49,7 +50,8 @@ def simulate(args) -> int:
     cell = experiment.Cell(args.method, args.quantiles, args.seed, args.handshake)
     with threadpool_limits(config["compute"]["blas_threads"]):
         result = experiment.run_mission_for(
-            config, Field.load(args.field), _hyper(args, config), _threshold(args, config), cell
+            config, Field.load(args.field or output_path(config, "field")), _hyper(args, config),
+            _threshold(args, config), cell
         )
     out = Path(args.out)
     name = cell.stem.replace("/", "_")
@@ -69,9 +71,8 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--seed", type=int, required=True)
     sim.add_argument("--handshake", action="store_true", help="oracle handshake")
     sim.add_argument("--threshold", type=float, help="message threshold T (default: calibrated)")
-    sim.add_argument("--field", default="results/field/field.npz")
-    sim.add_argument("--gp", default="results/calibration/gp.yaml")
-    sim.add_argument("--thresholds", default="results/calibration/thresholds.yaml")
+    for name in ("field", "gp", "thresholds"):
+        sim.add_argument(f"--{name}", help=f"default: <output.dir>/{OUTPUT_FILES[name]}")
     sim.add_argument("--out", default="results/cli")
     sim.add_argument("--json", action="store_true", help="print the summary as JSON")
     sim.set_defaults(func=simulate)

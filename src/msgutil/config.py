@@ -15,6 +15,14 @@ import jsonschema
 import yaml
 
 SCHEMA_RESOURCE = "data/config.schema.yaml"
+DEFAULT_CONFIG = "config/config.yaml"
+# Pipeline outputs that other tools (msgutil simulate, msgutil bench) read, relative to output.dir.
+OUTPUT_FILES = {
+    "scene": "scene/synthetic_lake.tif",
+    "field": "field/field.npz",
+    "gp": "calibration/gp.yaml",
+    "thresholds": "calibration/thresholds.yaml",
+}
 
 
 class ConfigError(ValueError):
@@ -158,11 +166,11 @@ def load(*paths: str | Path) -> dict:
     return validate(merged)
 
 
-def synthetic_scene_path(config: dict) -> str:
-    """Where rule `scene` writes the synthetic lake scene (under output.dir)."""
-    return f"{config['output']['dir']}/scene/synthetic_lake.tif"
+def output_path(config: dict, name: str) -> str:
+    """Where the pipeline writes OUTPUT_FILES[name] (under output.dir)."""
+    return f"{config['output']['dir']}/{OUTPUT_FILES[name]}"
 
 
 def raster_path(config: dict) -> str:
     """The raster the field stage reads: field.raster, or the generated synthetic scene."""
-    return config["field"]["raster"] or synthetic_scene_path(config)
+    return config["field"]["raster"] or output_path(config, "scene")

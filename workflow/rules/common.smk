@@ -3,7 +3,7 @@ import os
 
 from snakemake.exceptions import WorkflowError
 
-from msgutil.config import ConfigError, raster_path, synthetic_scene_path, validate
+from msgutil.config import ConfigError, output_path, raster_path, validate
 from msgutil.experiment import cells
 
 try:
@@ -20,12 +20,12 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 
 ENV = "../envs/msgutil.yaml"
 RESULTS = config["output"]["dir"]
-SCENE = synthetic_scene_path(config)
+SCENE = output_path(config, "scene")
 RASTER = raster_path(config)
-FIELD = f"{RESULTS}/field/field.npz"
+FIELD = output_path(config, "field")
 FIELD_PNG = f"{RESULTS}/field/field.png"
-GP = f"{RESULTS}/calibration/gp.yaml"
-THRESHOLDS = f"{RESULTS}/calibration/thresholds.yaml"
+GP = output_path(config, "gp")
+THRESHOLDS = output_path(config, "thresholds")
 UTILITIES = f"{RESULTS}/calibration/utilities.csv"
 CELLS = cells(config)
 CELL_JSON = [f"{RESULTS}/cells/{c.stem}.json" for c in CELLS]
