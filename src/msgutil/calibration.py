@@ -20,7 +20,6 @@ from msgutil.streams import stream
 from msgutil.utility import THRESHOLD_NAMES
 
 
-
 def pilot_survey(field: Field, noise_sd: float, seeds, n_cells: int):
     """Noisy footprints at n_cells distinct random valid cells per seed.
 

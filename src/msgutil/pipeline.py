@@ -18,6 +18,7 @@ from msgutil.raster import build_field
 from msgutil.scene import make_scene
 from msgutil.utility import THRESHOLD_NAMES
 
+
 def scene(config: dict, out_tif) -> None:
     """Write the synthetic lake scene."""
     s = config["scene"]
