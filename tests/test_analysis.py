@@ -154,7 +154,19 @@ def test_write_rounded_json_is_stable_and_rounded(tmp_path):
     assert text == (tmp_path / "two.json").read_text()
     data = json.loads(text)
     assert list(data) == ["a", "b", "c"]
-    assert data == {"a": [0.3333333333, 2, True], "b": 0.3, "c": None}
+    assert data == {"a": [0.333333333, 2, True], "b": 0.3, "c": None}  # RMSE units: 9 decimals
+
+
+def test_write_rounded_json_rounds_each_key_by_its_unit(tmp_path):
+    """p-values keep 6 significant digits, ranks 6 decimals, RMSE differences 9 decimals;
+    a key's unit reaches its nested values, and a difference below the resolution is 0."""
+    obj = {"p": 1.23456789e-7, "T": 10.5000000001, "per_seed": {"1": -7.1e-16, "2": 1.2345678912e-5},
+           "wilcox": {"p": 0.0123456789}}
+    analysis.write_rounded_json(obj, tmp_path / "x.json")
+    text = (tmp_path / "x.json").read_text()
+    assert json.loads(text) == {"p": 1.23457e-7, "T": 10.5, "per_seed": {"1": 0.0, "2": 1.2346e-5},
+                                "wilcox": {"p": 0.0123457}}
+    assert "-0.0" not in text
 
 
 def test_write_table_formats_and_is_byte_identical(tiny, tmp_path):

@@ -7,6 +7,7 @@ from numpy.testing import assert_allclose
 from conftest import SIM_HYPER, corner_invalid, make_field
 from msgutil import calibration, experiment
 from msgutil.mission import MissionSpec
+from msgutil.numerics import snap
 
 FIELD = make_field(8, 3, extent=(40.0, 40.0), seed=5, invalid=corner_invalid(8))
 SPEC = MissionSpec(n_robots=3, budget=3)
@@ -177,13 +178,15 @@ def test_fixed_point_stops_by_the_relative_rule_and_is_deterministic():
     for r in rounds:
         assert_allclose(r["next"], 0.25 * (1 + r["threshold"]), rtol=1e-12)
         assert r["observed"] == 101
-    moves = [abs(r["next"] - r["threshold"]) / r["threshold"] for r in rounds]
+    moves = [abs(snap(r["next"]) - r["threshold"]) / r["threshold"] for r in rounds]
     assert moves[-1] < 0.01 and all(m >= 0.01 for m in moves[:-1])
-    assert threshold == rounds[-1]["next"]
+    # every T used is on the snap grid: the next round uses the snapped percentile
+    assert all(after["threshold"] == snap(before["next"]) for before, after in zip(rounds, rounds[1:]))
+    assert threshold == snap(rounds[-1]["next"]) != rounds[-1]["next"]
     assert abs(threshold - 1 / 3) < 0.01 * threshold
     assert calibration.own_run_threshold(observe, 1.0, 25, rtol=0.01, max_rounds=50) == (threshold, rounds)
     capped, capped_rounds = calibration.own_run_threshold(observe, 1.0, 25, rtol=0.01, max_rounds=2)
-    assert len(capped_rounds) == 2 and capped == capped_rounds[-1]["next"]
+    assert len(capped_rounds) == 2 and capped == snap(capped_rounds[-1]["next"])
     with pytest.raises(ValueError, match="own runs"):
         calibration.own_run_threshold(lambda t: np.array([]), 1.0, 25)
 
@@ -203,8 +206,8 @@ def test_own_runs_whose_utilities_equal_the_always_ones_converge_in_one_round():
 
         assert_allclose(observe(start), observed[method], rtol=1e-12)
         threshold, rounds = calibration.own_run_threshold(observe, start, 0)
-        assert len(rounds) == 1 and rounds[0]["threshold"] == start
-        assert_allclose(threshold, observed[method].min(), rtol=1e-12)
+        assert len(rounds) == 1 and rounds[0]["threshold"] == snap(start)
+        assert_allclose(threshold, observed[method].min(), rtol=1e-5)  # snapped to 6 significant digits
 
 
 def test_own_run_thresholds_are_fixed_point_iterates_of_each_method():
@@ -215,13 +218,13 @@ def test_own_run_thresholds_are_fixed_point_iterates_of_each_method():
     own, rounds = calibration.own_run_thresholds(FIELD, SIM_HYPER, SPEC, always, sets, seeds, 25)
     assert set(own) == set(rounds) == {"action", "ego_reward", "reward"}
     for method, method_rounds in rounds.items():
-        assert method_rounds[0]["threshold"] == always["ego_reward" if method == "ego_reward" else "reward"]
+        assert method_rounds[0]["threshold"] == snap(always["ego_reward" if method == "ego_reward" else "reward"])
         assert 1 <= len(method_rounds) <= calibration.OWN_MAX_ROUNDS
         last = method_rounds[-1]
         values = calibration.own_run_utilities(FIELD, SIM_HYPER, SPEC, method, sets, seeds, last["threshold"])
-        assert own[method] == last["next"] == np.percentile(values, 25)
+        assert last["next"] == np.percentile(values, 25) and own[method] == snap(last["next"])
         for before, after in zip(method_rounds, method_rounds[1:]):
-            assert after["threshold"] == before["next"]
+            assert after["threshold"] == snap(before["next"])
 
 
 def test_read_thresholds_serves_per_method_thresholds(tmp_path):
@@ -269,11 +272,12 @@ def test_calibrate_stage_writes_per_method_own_run_thresholds(tmp_path, per_set)
     assert set(served) == {"action", "ego_reward", "reward"}
     for method in served:
         rounds = entry["own_rounds"][method]
-        assert served[method] == entry[method] == rounds[-1]["next"]
+        assert served[method] == entry[method] == snap(rounds[-1]["next"])
+        assert entry["raw"][method] == served[method]  # own-run thresholds are snapped as they are used
         assert 1 <= len(rounds) <= calibration.OWN_MAX_ROUNDS
     always = calibration.thresholds_from(
         calibration.calibration_utilities(FIELD, SIM_HYPER, SPEC, {"high": SETS["high"]}, [7], "per_teammate")["high"],
         25,
     )
-    assert entry["own_rounds"]["action"][0]["threshold"] == always["reward"]
-    assert entry["own_rounds"]["ego_reward"][0]["threshold"] == always["ego_reward"]
+    assert entry["own_rounds"]["action"][0]["threshold"] == snap(always["reward"])
+    assert entry["own_rounds"]["ego_reward"][0]["threshold"] == snap(always["ego_reward"])

@@ -7,6 +7,7 @@ import pandas as pd
 import pytest
 
 from msgutil import analysis, inference
+from msgutil.numerics import commit
 
 SETS = ("quartiles", "median_extrema", "extrema")
 METHODS = ("action", "always", "ego_reward", "never", "reward")
@@ -52,7 +53,9 @@ def test_estimates_equal_table_one(random_cells):
     ci = inference.table_one_ci(random_cells, 200, 0)
     table = analysis.table_one(random_cells)
     wide = ci.pivot(index="method", columns="entry", values="estimate").loc[table.index, table.columns]
-    np.testing.assert_allclose(wide.to_numpy(), table.to_numpy(), rtol=1e-12, equal_nan=True)
+    committed = table.apply(lambda col: commit(col.to_numpy(), inference.entry_unit(col.name)))
+    np.testing.assert_array_equal(wide.to_numpy(), committed.to_numpy())  # table_one at the committed resolution
+    np.testing.assert_allclose(wide.to_numpy(), table.to_numpy(), atol=5e-5, equal_nan=True)
     assert list(ci.columns) == ["method", "entry", "estimate", "ci_low", "ci_high"]
     assert list(ci["method"].unique()) == list(table.index)
 

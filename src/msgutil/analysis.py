@@ -25,6 +25,7 @@ import pandas as pd
 from msgutil.experiment import CELL_KEYS, read_json
 from msgutil.files import atomic_path, write_text
 from msgutil.mission import check_counts
+from msgutil.numerics import commit, paired_difference
 from msgutil.utility import UTILITIES
 
 METHODS = tuple(UTILITIES)  # registry order: action, always, ego_reward, never, reward
@@ -47,7 +48,8 @@ TABLE_COLUMNS = [
 ]
 ZERO_METHODS = ("wilcox", "zsplit")
 HEADLINE_ZERO_METHOD = "wilcox"
-JSON_SIGNIFICANT_DIGITS = 10
+# Units (msgutil.numerics.UNITS) of the handshake statistics' JSON keys; other keys are RMSE differences.
+HANDSHAKE_UNITS = {"T": "count", "r_plus": "count", "r_minus": "count", "p": "p", "wilcoxon_p": "p", "sign_flip_p": "p"}
 
 
 def method_order(methods) -> list[str]:
@@ -78,7 +80,8 @@ def percent_change_vs_always(
     twin, sorted by method order, set, seed; columns ``method, quantile_set, seed,
     value, always, pct_change`` with ``pct_change = 100 * (value - always) / always``,
     or ``100 * (always - value) / always`` when ``decrease`` is true.
-    ``pct_change`` is NaN where ``always == 0`` (undefined; medians skip it).
+    ``pct_change`` is NaN where ``always == 0`` (undefined; medians skip it) and exactly 0
+    where the two are tied (``numerics.paired_difference``).
     """
     base = no_handshake(cells)
     always = base.loc[base["method"] == "always", PAIR_KEYS + [column]]
@@ -87,7 +90,7 @@ def percent_change_vs_always(
     pairs = others.rename(columns={column: "value"}).merge(always, on=PAIR_KEYS, how="inner")
     value = pairs["value"].to_numpy(dtype=float)
     ref = pairs["always"].to_numpy(dtype=float)
-    change = (ref - value) if decrease else (value - ref)
+    change = paired_difference(ref, value) if decrease else paired_difference(value, ref)
     with np.errstate(divide="ignore", invalid="ignore"):
         pct = np.where(ref == 0, np.nan, 100.0 * change / ref)
     pairs["pct_change"] = pct
@@ -179,9 +182,11 @@ def table_latex(table: pd.DataFrame) -> str:
 
 
 def write_table(table: pd.DataFrame, csv_path, md_path, tex_path) -> None:
-    """Write Table I as CSV (4 decimals, empty for NaN), Markdown and LaTeX."""
+    """Write Table I as CSV (4 decimals, the committed unit ``table_one``; empty for NaN),
+    Markdown and LaTeX."""
     with atomic_path(csv_path) as tmp:
-        table.to_csv(tmp, float_format="%.4f", na_rep="", lineterminator="\n")
+        committed = table.apply(lambda column: commit(column.to_numpy(), "table_one"))
+        committed.to_csv(tmp, float_format="%.4f", na_rep="", lineterminator="\n")
     write_text(md_path, table_markdown(table))
     write_text(tex_path, table_latex(table))
 
@@ -213,7 +218,8 @@ def handshake_pairs(cells: pd.DataFrame) -> pd.DataFrame:
     """Paired RMSE with and without handshake for every (method != never, set, seed).
 
     Columns ``method, quantile_set, seed, rmse_handshake, rmse_no_handshake,
-    difference`` (handshake minus no handshake), sorted by method order, set, seed.
+    difference`` (handshake minus no handshake, ties exactly 0: ``numerics.paired_difference``),
+    sorted by method order, set, seed.
     """
     keys = ["method", *PAIR_KEYS]
     arms = cells.loc[cells["method"] != "never", keys + ["handshake", "rmse"]]
@@ -222,15 +228,15 @@ def handshake_pairs(cells: pd.DataFrame) -> pd.DataFrame:
     pairs = hs.rename(columns={"rmse": "rmse_handshake"}).merge(
         no.rename(columns={"rmse": "rmse_no_handshake"}), on=keys, how="inner"
     )
-    pairs["difference"] = pairs["rmse_handshake"] - pairs["rmse_no_handshake"]
+    pairs["difference"] = paired_difference(pairs["rmse_handshake"], pairs["rmse_no_handshake"])
     return _sort_by_method(pairs, PAIR_KEYS)
 
 
 def handshake_wilcoxon(cells: pd.DataFrame) -> dict:
     """One-sided Wilcoxon signed-rank test, H1: RMSE with handshake is lower.
 
-    ``scipy.stats.wilcoxon(x=rmse_handshake, y=rmse_no_handshake, alternative="less")``
-    over the pairs of ``handshake_pairs``. Its statistic ``T`` is R+ (the rank sum
+    ``scipy.stats.wilcoxon(d, alternative="less")`` of the differences d = x - y (x = RMSE
+    with handshake, y = without) of ``handshake_pairs``, ties exactly 0. Its statistic ``T`` is R+ (the rank sum
     of positive hs - no_hs differences), so a small ``T`` favours the handshake.
     Returns a JSON-ready dict; its ``note`` field explains the headline zero
     handling and where ``direction`` comes from.
@@ -238,9 +244,7 @@ def handshake_wilcoxon(cells: pd.DataFrame) -> dict:
     import scipy.stats  # noqa: PLC0415 - see _rank_sums
 
     pairs = handshake_pairs(cells)
-    x = pairs["rmse_handshake"].to_numpy(dtype=float)
-    y = pairs["rmse_no_handshake"].to_numpy(dtype=float)
-    d = x - y
+    d = pairs["difference"].to_numpy(dtype=float)
     nonzero = d[d != 0]
     median_nonzero = float(np.median(nonzero)) if len(nonzero) else math.nan  # JSON null: no such pair
     out = {
@@ -264,7 +268,7 @@ def handshake_wilcoxon(cells: pd.DataFrame) -> dict:
         },
     }
     for zero_method in ZERO_METHODS:
-        result = scipy.stats.wilcoxon(x, y, zero_method=zero_method, alternative="less")
+        result = scipy.stats.wilcoxon(d, zero_method=zero_method, alternative="less")
         r_plus, r_minus = _rank_sums(d, zero_method)
         out[zero_method] = {
             "T": float(result.statistic),
@@ -276,19 +280,20 @@ def handshake_wilcoxon(cells: pd.DataFrame) -> dict:
     return out
 
 
-def _json_ready(obj):
-    """Plain Python types with floats rounded to ``JSON_SIGNIFICANT_DIGITS``; NaN -> None."""
+def _json_ready(obj, units: dict, unit: str):
+    """Plain Python types, each float at the committed resolution (``numerics.commit``) of
+    its key's unit in ``units`` (a key not listed inherits ``unit``, its parent's); NaN -> None."""
     if isinstance(obj, dict):
-        return {str(k): _json_ready(v) for k, v in obj.items()}
+        return {str(k): _json_ready(v, units, units.get(str(k), unit)) for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
-        return [_json_ready(v) for v in obj]
+        return [_json_ready(v, units, unit) for v in obj]
     if isinstance(obj, (bool, np.bool_)):
         return bool(obj)
     if isinstance(obj, (int, np.integer)):
         return int(obj)
     if isinstance(obj, (float, np.floating)):
         x = float(obj)
-        return None if not math.isfinite(x) else float(f"{x:.{JSON_SIGNIFICANT_DIGITS}g}")
+        return None if not math.isfinite(x) else commit(x, unit)
     return obj
 
 
@@ -299,9 +304,10 @@ def format_number(value, spec: str = "g") -> str:
     return format(value, spec)
 
 
-def write_rounded_json(obj, path) -> None:
-    """Write ``obj`` as byte-stable JSON: sorted keys, rounded floats, NaN/inf as null."""
-    text = json.dumps(_json_ready(obj), sort_keys=True, indent=2, allow_nan=False)
+def write_rounded_json(obj, path, units: dict = HANDSHAKE_UNITS, unit: str = "rmse") -> None:
+    """Write ``obj`` as byte-stable JSON: sorted keys, floats at their unit's committed
+    resolution (see ``_json_ready``; default: the handshake statistics'), NaN/inf as null."""
+    text = json.dumps(_json_ready(obj, units, unit), sort_keys=True, indent=2, allow_nan=False)
     write_text(path, text + "\n")
 
 

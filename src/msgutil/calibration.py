@@ -19,6 +19,7 @@ from scipy.optimize import minimize
 from msgutil.field import Field
 from msgutil.gp import Hyper, Lattice
 from msgutil.mission import MissionSpec, grid_of, run_mission
+from msgutil.numerics import snap
 from msgutil.streams import stream
 from msgutil.utility import THRESHOLD_METHODS, THRESHOLD_NAMES, THRESHOLD_OF
 
@@ -194,18 +195,20 @@ def own_run_threshold(observe, start: float, percentile: float, rtol: float = OW
 
     observe: T -> (m,) finite utilities seen when deciding with T. Each round sets T to the
     percentile of what it observed; stops once T moved by at most rtol relative (so a
-    round that keeps T, even T = 0, stops), or after max_rounds. Returns (T, rounds) with rounds a list of {threshold (T used), next (the
-    percentile), observed (m)}.
+    round that keeps T, even T = 0, stops), or after max_rounds. Every T used is snapped
+    (``numerics.snap``), so the missions do not see last-bit noise in the percentile.
+    Returns (T, rounds) with rounds a list of {threshold (T used), next (the percentile),
+    observed (m)}.
     """
-    threshold, rounds = float(start), []
+    threshold, rounds = snap(start), []
     for _ in range(max_rounds):
         values = observe(threshold)
         if not len(values):
             raise ValueError(f"no finite utilities were observed with T = {threshold!r}; cannot calibrate on own runs")
         new = float(np.percentile(values, percentile))
         rounds.append({"threshold": threshold, "next": new, "observed": int(len(values))})
-        moved = abs(new - threshold)
-        threshold = new
+        moved = abs(snap(new) - threshold)
+        threshold = snap(new)
         if moved <= rtol * abs(rounds[-1]["threshold"]):
             break
     return threshold, rounds

@@ -25,6 +25,10 @@ p is one-sided in the paper's direction: the percentile-bootstrap p
 sign-flip test over seeds (``inference.sign_flip_p``); an exact claim has none.
 ``p_holm`` is Holm-adjusted over the claims of the point that have a p.
 ``direction_only_verdict`` is ``report.evaluate_claims``' verdict of the parent claim.
+
+Every estimand's values (paper value, estimate, replicates) and CI are taken at the
+committed resolution of its unit (``msgutil.numerics``) before the verdict and p are
+read from them, so a verdict is the one its printed CI gives.
 """
 
 from __future__ import annotations
@@ -37,13 +41,14 @@ import numpy as np
 import pandas as pd
 
 from msgutil import analysis, inference, report
+from msgutil.numerics import commit, commit_columns
 from msgutil.report import DELIVERED, ERROR, LOAD, PROPOSED
 
 REPRODUCED, DIRECTION_HOLDS = "reproduced", "direction holds"
 INCONCLUSIVE, CONTRADICTED, NOT_EVALUABLE = "inconclusive", "contradicted", "not evaluable"
 VERDICTS = (REPRODUCED, DIRECTION_HOLDS, INCONCLUSIVE, CONTRADICTED, NOT_EVALUABLE)
 HOLDS = (REPRODUCED, DIRECTION_HOLDS)
-COLUMNS = ["point", "claim", "parent", "description", "paper_value", "estimate", "ci_low", "ci_high",
+COLUMNS = ["point", "claim", "parent", "description", "unit", "paper_value", "estimate", "ci_low", "ci_high",
            "p", "p_holm", "verdict", "direction_only_verdict"]
 
 
@@ -75,6 +80,7 @@ class Part:
     side: int
     strict: bool = True
     p: float | None = None  # None: the bootstrap p (or none for an exact claim)
+    unit: str = "pct"  # committed resolution (numerics.UNITS) of its values
 
 
 Entry = Callable[[str, str], np.ndarray]  # (display method, Table I column) -> (B + 2,)
@@ -128,7 +134,7 @@ def _never_rmse(e: Entry) -> list[Part]:
 
 def _always_load(e: Entry) -> list[Part]:
     return [Part("always_load", "Always: mean attempted transmissions (claim: (N - 1) x steps in every run)",
-                 e("Always", "attempted_mean"), 0)]
+                 e("Always", "attempted_mean"), 0, unit="count")]
 
 
 PARTS = {
@@ -168,7 +174,7 @@ def _parts(reported: dict, cells: pd.DataFrame, steps: pd.DataFrame, context: di
             values = _values(np.nan, summary["mean_difference"], replicates)
             out.append((parent, Part("handshake", "Handshake minus no handshake: mean over seeds of the per-seed "
                                      "mean paired RMSE difference (Reward, Action)", values, -1,
-                                     p=summary["sign_flip_p"])))
+                                     p=summary["sign_flip_p"], unit="rmse")))
         elif parent in PARTS:
             out += [(parent, part) for part in PARTS[parent](entry)]
         else:
@@ -181,7 +187,7 @@ def _parts(reported: dict, cells: pd.DataFrame, steps: pd.DataFrame, context: di
     ]
     for claim, column, methods, text in trends:
         values = _values(np.nan, *inference.step_trend(steps, column, methods, boot))
-        out.append((TREND_PARENT, Part(claim, text, values, -1)))
+        out.append((TREND_PARENT, Part(claim, text, values, -1, unit="count")))
     return out
 
 
@@ -202,21 +208,22 @@ def point_claims(point: str, cells: pd.DataFrame, steps: pd.DataFrame, reported:
         reported, analysis.table_one(cells), hs[0]["paper_pairs"], context)}
     rows = []
     for parent, part in _parts(reported, cells, steps, context, boot, hs):
-        paper, estimate, replicates = part.values[0], part.values[1], part.values[2:]
-        low, high = inference.percentile_ci(estimate, replicates)
+        values = commit(part.values, part.unit)
+        paper, estimate, replicates = values[0], values[1], values[2:]
+        low, high = (commit(bound, part.unit) for bound in inference.percentile_ci(estimate, replicates))
         paper_value = None if math.isnan(paper) else float(paper)
         level = verdict(estimate, low, high, paper_value, part.side, part.strict)
         p = np.nan
         if level != NOT_EVALUABLE and part.side != 0:
             p = part.p if part.p is not None else inference.bootstrap_p(replicates, part.side, part.strict)
         rows.append({
-            "point": point, "claim": part.claim, "parent": parent, "description": part.description,
+            "point": point, "claim": part.claim, "parent": parent, "description": part.description, "unit": part.unit,
             "paper_value": paper, "estimate": estimate, "ci_low": low, "ci_high": high, "p": p,
             "verdict": level, "direction_only_verdict": old.get(parent),
         })
-    frame = pd.DataFrame(rows)
+    frame = commit_columns(pd.DataFrame(rows), ["p"], "p")
     frame["p_holm"] = inference.holm(frame["p"])
-    return frame[COLUMNS]
+    return commit_columns(frame, ["p_holm"], "p")[COLUMNS]
 
 
 def claims_wide(claims: pd.DataFrame, column: str) -> pd.DataFrame:

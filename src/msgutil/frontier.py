@@ -15,6 +15,7 @@ import pandas as pd
 
 from msgutil import inference
 from msgutil.analysis import DISPLAY_NAMES, no_handshake, method_order, percent_change_vs_always
+from msgutil.numerics import commit_columns
 
 ENDPOINTS = ("always", "never")
 COLUMNS = [
@@ -59,7 +60,8 @@ def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_r
     collected cells), then every method of every ``sweep[percentile]`` frame (that
     percentile's collected cells) with its threshold from ``thresholds[percentile]``
     ({method: T}). Rows are sorted by method (paper order), then percentile. Every row is
-    evaluated on the same seed resamples.
+    evaluated on the same seed resamples. Loads and errors are at their committed resolution
+    (``numerics.commit``); thresholds are the snapped ones.
     """
     base = no_handshake(point_cells)
     always = base[base["method"] == "always"]
@@ -74,6 +76,8 @@ def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_r
     table = pd.DataFrame(rows)[COLUMNS]
     rank = {m: i for i, m in enumerate(method_order(table["method"]))}
     ordered = table.assign(_rank=table["method"].map(rank)).sort_values(["_rank", "percentile"], kind="stable")
+    ordered = commit_columns(ordered, ["attempted_mean", "attempted_ci_low", "attempted_ci_high"], "count")
+    ordered = commit_columns(ordered, ["rmse_change_pct", "rmse_change_ci_low", "rmse_change_ci_high"], "pct")
     return ordered.drop(columns="_rank").reset_index(drop=True)
 
 

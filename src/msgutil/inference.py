@@ -38,6 +38,7 @@ from msgutil.analysis import (
     method_order,
     percent_change_vs_always,
 )
+from msgutil.numerics import commit, commit_columns, paired_difference
 from msgutil.streams import stream
 
 N_RESAMPLES = 2000
@@ -225,12 +226,18 @@ def table_one_replicates(cells: pd.DataFrame, boot: SeedBootstrap) -> TableRepli
     return TableReplicates(pd.DataFrame(estimate, index=index, columns=TABLE_COLUMNS), replicates)
 
 
+def entry_unit(column: str) -> str:
+    """The committed unit (``numerics.UNITS``) of a Table I column: percent or count."""
+    return "pct" if column.endswith("_pct") else "count"
+
+
 def table_one_ci(cells: pd.DataFrame, n_resamples: int = N_RESAMPLES, seed: int = 0) -> pd.DataFrame:
     """Table I with 95% seed-bootstrap CIs, one row per (method, entry).
 
     Columns ``method`` (display name, paper order), ``entry`` (``TABLE_COLUMNS``
-    order), ``estimate`` (= ``analysis.table_one``), ``ci_low``, ``ci_high``;
-    NaN where the entry is undefined (Always's changes).
+    order), ``estimate`` (= ``analysis.table_one``), ``ci_low``, ``ci_high``, each at
+    its entry's committed resolution (``entry_unit``); NaN where the entry is
+    undefined (Always's changes).
     """
     reps = table_one_replicates(cells, seed_bootstrap(cells["seed"], n_resamples, seed))
     rows = []
@@ -238,7 +245,8 @@ def table_one_ci(cells: pd.DataFrame, n_resamples: int = N_RESAMPLES, seed: int 
         for column in TABLE_COLUMNS:
             value, draws = reps.entry(method, column)
             rows.append((method, column, value, *percentile_ci(value, draws)))
-    return pd.DataFrame(rows, columns=["method", "entry", "estimate", "ci_low", "ci_high"])
+    frame = pd.DataFrame(rows, columns=["method", "entry", "estimate", "ci_low", "ci_high"])
+    return commit_columns(frame, ["estimate", "ci_low", "ci_high"], frame["entry"].map(entry_unit))
 
 
 def format_ci(value: float, low: float, high: float, undefined: str = "--") -> str:
@@ -260,7 +268,8 @@ def table_ci_markdown(table_ci: pd.DataFrame) -> str:
 
 
 def handshake_seed_differences(cells: pd.DataFrame, seeds: np.ndarray | None = None) -> pd.Series:
-    """Per-seed mean paired RMSE difference, handshake minus no handshake, over (set, Action/Reward).
+    """Per-seed mean paired RMSE difference, handshake minus no handshake, over (set, Action/Reward);
+    tied pairs count 0 (``numerics.paired_difference``).
 
     Index ``seed`` (``seeds`` if given, NaN for a seed without pairs).
     """
@@ -269,13 +278,17 @@ def handshake_seed_differences(cells: pd.DataFrame, seeds: np.ndarray | None = N
     hs = arms[arms["handshake"].astype(bool)].drop(columns="handshake")
     no = arms[~arms["handshake"].astype(bool)].drop(columns="handshake")
     pairs = hs.merge(no, on=keys, suffixes=("_hs", "_no"))
-    per_seed = (pairs["rmse_hs"] - pairs["rmse_no"]).groupby(pairs["seed"]).mean()
+    difference = pd.Series(paired_difference(pairs["rmse_hs"], pairs["rmse_no"]), index=pairs.index)
+    per_seed = difference.groupby(pairs["seed"]).mean()
     return per_seed.reindex(seeds) if seeds is not None else per_seed
 
 
 def handshake_over_seeds(cells: pd.DataFrame, boot: SeedBootstrap, seed: int = 0,
                          n_sign_flips: int = SIGN_FLIP_RESAMPLES) -> tuple[dict, np.ndarray]:
     """The handshake test over seeds, H1: the handshake lowers RMSE (Reward, Action only).
+
+    The per-seed differences enter at the committed RMSE resolution (``numerics.commit``),
+    so the tests over seeds see no last-bit noise.
 
     Returns (summary, (B,) bootstrap replicates of ``mean_difference``). The
     JSON-ready summary holds ``mean_difference`` (mean over seeds of
@@ -284,7 +297,7 @@ def handshake_over_seeds(cells: pd.DataFrame, boot: SeedBootstrap, seed: int = 0
     (sign-flip test of the mean; ``sign_flip_exact`` says whether exact) and
     ``paper_pairs``, the paper's 60-pair test (``analysis.handshake_wilcoxon``).
     """
-    d = handshake_seed_differences(cells, boot.seeds).to_numpy(dtype=float)
+    d = commit(handshake_seed_differences(cells, boot.seeds).to_numpy(dtype=float), "rmse")
     estimate, replicates = reduce_resampled(d[:, None], boot, np.nanmean)
     finite = d[np.isfinite(d)]
     wilcoxon_p = np.nan

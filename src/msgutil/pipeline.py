@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from msgutil import analysis, calibration, experiment, provenance
+from msgutil import analysis, calibration, experiment, numerics, provenance
 from msgutil.field import Field
 from msgutil.files import atomic_path
 from msgutil.mission import MissionSpec
@@ -53,7 +53,11 @@ def field(config: dict, raster, out_npz, out_png) -> None:
 
 
 def fit_gp(config: dict, field_npz, out_yaml) -> None:
-    """GP hyperparameters: the pilot-survey fit (gp.source: fit) or the config's fixed values."""
+    """GP hyperparameters: the pilot-survey fit (gp.source: fit) or the config's fixed values.
+
+    gp.yaml holds them snapped (``numerics.snap``), which every consumer reads, and the
+    unsnapped values under ``raw``.
+    """
     fld = Field.load(field_npz)
     noise_sd = config["sensor"]["noise_sd"]
     hyper = experiment.hyper_from_config(config)
@@ -64,7 +68,8 @@ def fit_gp(config: dict, field_npz, out_yaml) -> None:
         bounds = config["gp"]["length_scale_bounds_m"]
         hyper, lml = calibration.fit_hyper(fld, rows, cols, y, noise_sd**2, hyper, bounds)
         record |= {"log_marginal_likelihood": lml, "pilot_points": int(len(y)), "calibration_seeds": list(seeds)}
-    experiment.write_yaml(record | vars(hyper), out_yaml)
+    raw = vars(hyper)
+    experiment.write_yaml(record | numerics.snap_all(raw) | {"raw": raw}, out_yaml)
 
 
 def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None:
@@ -74,8 +79,10 @@ def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None
 
     thresholds.yaml holds the pooled thresholds (top-level reward, ego_reward, plus action
     with runs: own) and, with thresholds.per_quantile_set, the same per quantile set under
-    by_quantile_set; own_rounds records each fixed-point iteration. The utilities CSV holds
-    the Always-run observations.
+    by_quantile_set; own_rounds records each fixed-point iteration. Every threshold a cell
+    reads is snapped (``numerics.snap``); ``raw`` beside it holds the unsnapped values and
+    ``calibrated`` the unsnapped percentiles. The utilities CSV holds the Always-run
+    observations.
     """
     exp, th = config["experiment"], config["thresholds"]
     fld, hyper, spec = Field.load(field_npz), experiment.read_hyper(gp_yaml), MissionSpec.from_config(config)
@@ -103,13 +110,13 @@ def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None
                     fld, hyper, spec, per_set, {set_name: sets[set_name]}, seeds, th["percentile"], th["statistic"]
                 )
                 per_set |= own | {"own_rounds": rounds}
-            record["by_quantile_set"][set_name] = per_set
+            record["by_quantile_set"][set_name] = _snapped(per_set)
     elif th["runs"] == "own":
         own, record["own_rounds"] = calibration.own_run_thresholds(
             fld, hyper, spec, calibrated, sets, seeds, th["percentile"], th["statistic"]
         )
         chosen = chosen | own
-    experiment.write_yaml(record | chosen, out_yaml)
+    experiment.write_yaml(record | _snapped(chosen), out_yaml)
     frame = pd.concat(
         [
             pd.DataFrame({"quantile_set": set_name, "utility": name, "value": values})
@@ -120,6 +127,12 @@ def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None
     )
     with atomic_path(out_utilities) as tmp:
         frame.to_csv(tmp, index=False, float_format="%.17g")
+
+
+def _snapped(thresholds: dict) -> dict:
+    """{name: snapped T} for every float of ``thresholds``, plus ``raw``: the unsnapped ones."""
+    raw = {name: value for name, value in thresholds.items() if isinstance(value, float)}
+    return thresholds | numerics.snap_all(raw) | {"raw": raw}
 
 
 def read_utilities(path) -> dict:
@@ -142,8 +155,8 @@ def match_environment(grid: dict, cells_parquets, target: float, out_yaml) -> No
     mean successful transmissions of Always is closest to ``target`` (first on a tie)."""
     rows = {}
     for (name, scene_overrides), path in zip(grid.items(), cells_parquets, strict=True):
-        mean = analysis.always_successful_mean(pd.read_parquet(path))
-        rows[name] = {"scene": scene_overrides, "always_successful_mean": mean, "distance": abs(mean - target)}
+        mean = commit(analysis.always_successful_mean(pd.read_parquet(path)), "count")
+        rows[name] = {"scene": scene_overrides, "always_successful_mean": mean, "distance": commit(abs(mean - target), "count")}
     chosen = min(rows, key=lambda name: rows[name]["distance"])
     record = {"target_successful": target, "candidates": rows, "chosen": chosen, "scene": rows[chosen]["scene"]}
     experiment.write_yaml(record, out_yaml)
@@ -159,4 +172,4 @@ def frontier_thresholds(utilities_csv, percentile: float, out_yaml) -> None:
     chosen = calibration.thresholds_from(read_utilities(utilities_csv), percentile)
     if percentile == 0:
         chosen = dict.fromkeys(chosen, 0.0)
-    experiment.write_yaml({"source": "frontier", "percentile": percentile} | chosen, out_yaml)
+    experiment.write_yaml({"source": "frontier", "percentile": percentile} | _snapped(chosen), out_yaml)
