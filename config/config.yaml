@@ -38,6 +38,7 @@ gp:
   mean: 0.3
   pilot_cells: 20
   length_scale_bounds_m: [0.5, 200.0]
+  fixed: {}                 # hold some of them, e.g. {length_scale_m: 20}; the others the free fit's
 
 mission:
   n_robots: 4               # paper: N = 4
@@ -115,6 +116,7 @@ study:                      # `snakemake --cores 2 study`: each point is a whole
         window: [0, 2, 100, 61]
         extent_m: [48.8, 80.0]
         water_mask: {enabled: true, threshold: 0.2}
+      gp: {fixed: {length_scale_m: 0.5}}   # its free fit ends on the lower bound
     per_set_thresholds:
       thresholds: {per_quantile_set: true}
     per_teammate_u:
@@ -125,3 +127,11 @@ study:                      # `snakemake --cores 2 study`: each point is a whole
       thresholds: {source: fixed}
     radius_cells:           # r = 15 and eta = 0.4 read in cell widths
       network: {distance_unit: cells}
+    gp_l10:                 # GP readings: length scale held (m), signal variance and mean the free fit's
+      gp: {fixed: {length_scale_m: 10}}
+    gp_l20:
+      gp: {fixed: {length_scale_m: 20}}
+    gp_l40:
+      gp: {fixed: {length_scale_m: 40}}
+    gp_zero_mean:           # prior mean 0 (scikit-learn's default), the rest the free fit's
+      gp: {fixed: {mean: 0}}

@@ -25,5 +25,13 @@ field:
     enabled: true
     threshold: 0.2
 
+# The free pilot fit's length scale ends on the lower bound of its search (0.5 m, less
+# than one 0.8 m pixel): the pilot survey resolves no spatial correlation on the
+# reservoir, and a fit on a bound is an error (gp.fixed). The length scale is held at
+# that bound, the value earlier versions used without saying so; the signal variance
+# and mean are the free fit's.
+gp:
+  fixed: {length_scale_m: 0.5}
+
 output:
   dir: results/jasper_reservoir

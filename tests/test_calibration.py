@@ -6,6 +6,7 @@ from numpy.testing import assert_allclose
 
 from conftest import SIM_HYPER, corner_invalid, make_field
 from msgutil import calibration, experiment
+from msgutil.gp import Hyper
 from msgutil.mission import MissionSpec
 from msgutil.numerics import snap
 
@@ -281,3 +282,50 @@ def test_calibrate_stage_writes_per_method_own_run_thresholds(tmp_path, per_set)
     )
     assert entry["own_rounds"]["action"][0]["threshold"] == snap(always["reward"])
     assert entry["own_rounds"]["ego_reward"][0]["threshold"] == snap(always["ego_reward"])
+
+
+def _fit_config(**gp):
+    from msgutil.config import validate
+
+    return validate({"gp": {"pilot_cells": 12} | gp, "experiment": {"calibration_seeds": [7, 8], "seeds": [0]}})
+
+
+def test_fit_gp_holds_the_fixed_hyperparameters_and_keeps_the_free_fits_others(tmp_path):
+    """gp.fixed: the held values as given, the others exactly the free fit's (not a refit)."""
+    from msgutil import pipeline
+
+    FIELD.save(tmp_path / "field.npz")
+    pipeline.fit_gp(_fit_config(), tmp_path / "field.npz", tmp_path / "free.yaml")
+    pipeline.fit_gp(_fit_config(fixed={"length_scale_m": 20}), tmp_path / "field.npz", tmp_path / "l20.yaml")
+    pipeline.fit_gp(_fit_config(fixed={"mean": 0}), tmp_path / "field.npz", tmp_path / "zero.yaml")
+    free, l20, zero = (experiment.read_yaml(tmp_path / f"{n}.yaml") for n in ("free", "l20", "zero"))
+    assert "free_fit" not in free and l20["fixed"] == {"length_scale_m": 20}
+    assert l20["free_fit"] == zero["free_fit"] == free["raw"]
+    assert (l20["length_scale_m"], l20["signal_var"], l20["mean"]) == (20.0, free["signal_var"], free["mean"])
+    assert (zero["length_scale_m"], zero["signal_var"], zero["mean"]) == (free["length_scale_m"], free["signal_var"], 0.0)
+    assert experiment.read_hyper(tmp_path / "l20.yaml").length_scale_m == 20.0
+
+
+def test_a_fit_on_a_bound_is_an_error_naming_the_key_unless_held(tmp_path):
+    from msgutil import pipeline
+
+    FIELD.save(tmp_path / "field.npz")
+    free = Hyper(3.0, 0.03, 0.3, 1e-4)
+    with pytest.raises(ValueError, match=r"config key gp.length_scale_bounds_m: .* ended on its bound"):
+        calibration.check_interior(Hyper(0.5, 0.03, 0.3, 1e-4), (0.5, 200.0))
+    with pytest.raises(ValueError, match=r"config key gp.fixed.signal_var: .* ended on its bound \(10"):
+        calibration.check_interior(Hyper(3.0, 10.0, 0.3, 1e-4), (0.5, 200.0))
+    calibration.check_interior(free, (0.5, 200.0))
+    calibration.check_interior(Hyper(0.5, 0.03, 0.3, 1e-4), (0.5, 200.0), held={"length_scale_m": 0.5})
+    lower = experiment.read_yaml(_fit_out(pipeline, tmp_path, {}))["length_scale_m"]
+    with pytest.raises(ValueError, match="gp.length_scale_bounds_m"):
+        _fit_out(pipeline, tmp_path, {"length_scale_bounds_m": [1.5 * lower, 200.0]})
+    held = _fit_out(pipeline, tmp_path, {"length_scale_bounds_m": [1.5 * lower, 200.0],
+                                         "fixed": {"length_scale_m": 1.5 * lower}})
+    assert experiment.read_yaml(held)["length_scale_m"] == snap(1.5 * lower)
+
+
+def _fit_out(pipeline, tmp_path, gp):
+    out = tmp_path / "gp.yaml"
+    pipeline.fit_gp(_fit_config(**gp), tmp_path / "field.npz", out)
+    return out

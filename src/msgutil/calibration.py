@@ -27,6 +27,9 @@ from msgutil.utility import THRESHOLD_METHODS, THRESHOLD_NAMES, THRESHOLD_OF
 FIT_GTOL = 1e-6
 # Log-spaced length scales across gp.length_scale_bounds_m at which the fit scans the NLL.
 FIT_SCAN = 9
+# The fit's search range of the signal variance; a fitted value within BOUND_RTOL of a bound is on it.
+SIGNAL_VAR_BOUNDS = (1e-6, 10.0)
+BOUND_RTOL = 1e-6
 # thresholds.runs: own stops once T moves by less than this (relative), or after OWN_MAX_ROUNDS.
 OWN_RTOL = 0.01
 OWN_MAX_ROUNDS = 5
@@ -119,7 +122,7 @@ def fit_hyper(field: Field, rows, cols, y, noise_var: float, init: Hyper, length
     y = np.asarray(y, dtype=float)
     x, yy = field.x_m[np.asarray(cols)], field.y_m[np.asarray(rows)]
     sq_dist = (x[:, None] - x[None, :]) ** 2 + (yy[:, None] - yy[None, :]) ** 2
-    bounds = [tuple(np.log(length_scale_bounds_m)), (np.log(1e-6), np.log(10.0))]
+    bounds = [tuple(np.log(length_scale_bounds_m)), tuple(np.log(SIGNAL_VAR_BOUNDS))]
     around_init = np.clip(np.log(init.length_scale_m * np.array([1 / 3, 1.0, 3.0])), *bounds[0])
     candidates = np.concatenate([around_init, np.linspace(*bounds[0], FIT_SCAN)])
     log_s2 = np.clip(np.log(init.signal_var), *bounds[1])
@@ -136,6 +139,20 @@ def fit_hyper(field: Field, rows, cols, y, noise_var: float, init: Hyper, length
     ell, s2 = (float(v) for v in np.exp(result.x))
     nll, mean = _profiled_fit(Lattice(field.x_m, field.y_m, Hyper(ell, s2, 0.0, noise_var)), rows, cols, y)
     return Hyper(ell, s2, mean, noise_var), -nll
+
+
+def check_interior(hyper: Hyper, length_scale_bounds_m, held=()) -> None:
+    """Raise ValueError naming the config key if a fitted hyperparameter not in ``held``
+    ended on a bound of its search (``fit_hyper``): such a fit is no estimate."""
+    searched = {"length_scale_m": (tuple(length_scale_bounds_m), "gp.length_scale_bounds_m"),
+                "signal_var": (SIGNAL_VAR_BOUNDS, "gp.fixed.signal_var")}
+    for name, ((low, high), key) in searched.items():
+        value = getattr(hyper, name)
+        if name not in held and not low * (1 + BOUND_RTOL) < value < high / (1 + BOUND_RTOL):
+            raise ValueError(
+                f"config key {key}: the pilot fit's {name} ended on its bound ({value:g}, search "
+                f"[{low:g}, {high:g}]); widen the search or hold it with gp.fixed.{name}"
+            )
 
 
 def step_utilities(steps, statistic: str, name: str | None = None) -> np.ndarray:

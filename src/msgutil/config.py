@@ -153,6 +153,8 @@ def _check_semantics(config: dict) -> None:
     lo, hi = config["gp"]["length_scale_bounds_m"]
     if not lo < hi:
         raise ConfigError(f"config key gp.length_scale_bounds_m: {lo} must be below {hi}")
+    if config["gp"]["fixed"] and config["gp"]["source"] != "fit":
+        raise ConfigError("config key gp.fixed: needs gp.source: fit (source fixed already fixes every hyperparameter)")
     out = Path(config["output"]["dir"]).resolve()
     cwd = Path.cwd().resolve()
     if out == cwd or out in cwd.parents:

@@ -15,6 +15,7 @@ import pandas as pd
 
 from msgutil import analysis, calibration, experiment, numerics, provenance
 from msgutil.field import Field
+from msgutil.gp import Hyper
 from msgutil.files import atomic_path
 from msgutil.mission import MissionSpec
 from msgutil.scene import make_scene
@@ -55,19 +56,26 @@ def field(config: dict, raster, out_npz, out_png) -> None:
 def fit_gp(config: dict, field_npz, out_yaml) -> None:
     """GP hyperparameters: the pilot-survey fit (gp.source: fit) or the config's fixed values.
 
+    With gp.fixed, the listed hyperparameters are held at their values and the others are
+    the free fit's (``free_fit`` in the file). A fitted value that is not held and ended on
+    a bound of the search raises ValueError naming the key (``calibration.check_interior``).
+
     gp.yaml holds them snapped (``numerics.snap``), which every consumer reads, and the
     unsnapped values under ``raw``.
     """
     fld = Field.load(field_npz)
-    noise_sd = config["sensor"]["noise_sd"]
+    noise_sd, gp = config["sensor"]["noise_sd"], config["gp"]
     hyper = experiment.hyper_from_config(config)
-    record = {"source": config["gp"]["source"]}
-    if config["gp"]["source"] == "fit":
+    record = {"source": gp["source"]}
+    if gp["source"] == "fit":
         seeds = config["experiment"]["calibration_seeds"]
-        rows, cols, y = calibration.pilot_survey(fld, noise_sd, seeds, config["gp"]["pilot_cells"])
-        bounds = config["gp"]["length_scale_bounds_m"]
-        hyper, lml = calibration.fit_hyper(fld, rows, cols, y, noise_sd**2, hyper, bounds)
+        rows, cols, y = calibration.pilot_survey(fld, noise_sd, seeds, gp["pilot_cells"])
+        bounds = gp["length_scale_bounds_m"]
+        free, lml = calibration.fit_hyper(fld, rows, cols, y, noise_sd**2, hyper, bounds)
+        calibration.check_interior(free, bounds, held=gp["fixed"])
+        hyper = Hyper(**(vars(free) | gp["fixed"]))
         record |= {"log_marginal_likelihood": lml, "pilot_points": int(len(y)), "calibration_seeds": list(seeds)}
+        record |= {"fixed": dict(gp["fixed"]), "free_fit": vars(free)} if gp["fixed"] else {}
     raw = vars(hyper)
     experiment.write_yaml(record | numerics.snap_all(raw) | {"raw": raw}, out_yaml)
 

@@ -163,6 +163,17 @@ properties:
       signal_var: {description: Signal variance of the kernel (fixed / initial guess)., type: number, exclusiveMinimum: 0, default: 0.05}
       mean: {description: Constant prior mean (fixed / initial guess)., type: number, default: 0.3}
       pilot_cells: {description: Cells measured per calibration seed in the pilot survey., type: integer, minimum: 1, default: 20}
+      fixed:
+        description: >
+          With source fit, hyperparameters held at these values; the others take the values of the
+          free pilot fit (every hyperparameter fitted), which must not end on a bound of its search.
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          length_scale_m: {description: RBF length scale in metres., type: number, exclusiveMinimum: 0}
+          signal_var: {description: Signal variance of the kernel., type: number, exclusiveMinimum: 0}
+          mean: {description: Constant prior mean (0 is scikit-learn's default)., type: number}
       length_scale_bounds_m:
         description: Bounds of the length-scale search (metres).
         type: array
@@ -405,6 +416,7 @@ properties:
               window: [0, 2, 100, 61]
               extent_m: [48.8, 80.0]
               water_mask: {enabled: true, threshold: 0.2}
+            gp: {fixed: {length_scale_m: 0.5}}  # the free fit ends on its lower bound (config/jasper_reservoir.yaml)
           per_set_thresholds:
             thresholds: {per_quantile_set: true}
           per_teammate_u:
@@ -415,6 +427,14 @@ properties:
             thresholds: {source: fixed}
           radius_cells:
             network: {distance_unit: cells}
+          gp_l10:
+            gp: {fixed: {length_scale_m: 10}}
+          gp_l20:
+            gp: {fixed: {length_scale_m: 20}}
+          gp_l40:
+            gp: {fixed: {length_scale_m: 40}}
+          gp_zero_mean:
+            gp: {fixed: {mean: 0}}
       match:
         description: >
           The paper-matched environment (point `matched`): over the grid of scene settings
