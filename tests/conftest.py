@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from threadpoolctl import threadpool_limits
 
-from msgutil.field import synthetic
-from msgutil.gp import Hyper, Lattice
+from msgutil.data.field import synthetic
+from msgutil.sim.gp import Hyper, Lattice
 
 # One BLAS thread: the simulator's matrices are small, and several threads per
 # process on a shared machine make the mission tests many times slower (as for the
@@ -16,7 +16,7 @@ threadpool_limits(1)
 
 
 def make_field(G: int, k: int, extent=(40.0, 40.0), seed: int = 0, invalid=None):
-    """A small synthetic Field (msgutil.field.synthetic)."""
+    """A small synthetic Field (msgutil.data.field.synthetic)."""
     return synthetic(G, k, extent, seed, invalid)
 
 

@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 import scipy.stats
 
-from msgutil import analysis
+from msgutil.stats import analysis
 
 
 def _cells(rows):

@@ -1,6 +1,6 @@
 """The bad-raster matrix: every malformed or awkward raster through the field stage.
 
-Each input either works (and the field is checked) or makes ``msgutil.pipeline.field``
+Each input either works (and the field is checked) or makes ``msgutil.stages.calibration.field``
 raise RasterError with one line naming the file and the problem, leaving no field.npz
 (and no temporary file) behind. tests/README.md lists the messages.
 """
@@ -15,8 +15,8 @@ from rasterio.crs import CRS
 from rasterio.transform import Affine
 from test_field import field_cfg, write_envi, write_tif
 
-from msgutil import pipeline
-from msgutil.field import Field, RasterError
+from msgutil.stages import calibration as pipeline
+from msgutil.data.field import Field, RasterError
 
 UTM = CRS.from_epsg(32611)
 WAVELENGTHS = [380, 410, 450]

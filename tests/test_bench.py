@@ -115,7 +115,7 @@ def test_power_law_fit_needs_two_positive_points():
 
 
 def test_instrumented_restores_the_originals():
-    from msgutil import gp, mission, objective, planner, utility
+    from msgutil.sim import gp, mission, objective, planner, utility
 
     before = (
         gp.LatticeGP.__dict__["extend_parts"], gp.LatticeGP.__dict__["mean_lattice"], objective.Objective.__dict__["value"],

@@ -5,8 +5,8 @@ import pytest
 from numpy.testing import assert_allclose
 
 from conftest import SIM_HYPER, corner_invalid, make_field
-from msgutil import calibration, experiment
-from msgutil.mission import MissionSpec
+from msgutil.experiment import calibration, cells as experiment
+from msgutil.sim.mission import MissionSpec
 
 FIELD = make_field(8, 3, extent=(40.0, 40.0), seed=5, invalid=corner_invalid(8))
 SPEC = MissionSpec(n_robots=3, budget=3)
@@ -61,7 +61,7 @@ def test_pilot_survey_measures_distinct_valid_cells_with_noise():
 
 def test_fit_recovers_the_length_scale_of_a_gp_sample():
     """Data drawn from the GP prior itself: the ML length scale lands near the truth."""
-    from msgutil.gp import Hyper, Lattice
+    from msgutil.sim.gp import Hyper, Lattice
 
     field = make_field(10, 3, extent=(60.0, 60.0), seed=0)
     truth = Hyper(length_scale_m=8.0, signal_var=0.04, mean=0.3, noise_var=0.05**2)
@@ -82,7 +82,7 @@ def test_fit_recovers_the_length_scale_of_a_gp_sample():
 
 
 def test_profiled_likelihood_is_the_gp_likelihood_at_the_gls_mean():
-    from msgutil.gp import Hyper, Lattice, LatticeGP
+    from msgutil.sim.gp import Hyper, Lattice, LatticeGP
 
     rows, cols, y = calibration.pilot_survey(FIELD, 0.05, seeds=[3], n_cells=6)
     hyper = Hyper(6.0, 0.03, 0.0, 0.05**2)
@@ -104,7 +104,7 @@ def _pilot_sq_dist(field, rows, cols):
 @pytest.mark.parametrize("log_params", [(np.log(5.0), np.log(0.03)), (np.log(20.0), np.log(0.5))])
 def test_profiled_nll_and_its_analytic_gradient(log_params):
     """The NLL equals the lattice GP's profiled NLL; the gradient equals central differences."""
-    from msgutil.gp import Hyper, Lattice
+    from msgutil.sim.gp import Hyper, Lattice
 
     rows, cols, y = calibration.pilot_survey(FIELD, 0.05, seeds=[1, 2], n_cells=6)
     sq_dist, noise_var = _pilot_sq_dist(FIELD, rows, cols), 0.05**2
@@ -124,7 +124,7 @@ def test_fit_reaches_the_optimum_of_a_derivative_free_reference():
     """A tightly converged Nelder-Mead on the lattice GP's own likelihood finds the same optimum."""
     from scipy.optimize import minimize
 
-    from msgutil.gp import Hyper, Lattice
+    from msgutil.sim.gp import Hyper, Lattice
 
     rows, cols, y = calibration.pilot_survey(FIELD, 0.05, seeds=[1, 2], n_cells=6)
     noise_var = 0.05**2
@@ -142,7 +142,7 @@ def test_fit_reaches_the_optimum_of_a_derivative_free_reference():
 
 def test_per_teammate_threshold_is_the_percentile_of_every_recorded_u():
     """per_teammate pools each step's finite u^j (N - 1 per step), recorded beside U."""
-    from msgutil.mission import run_mission
+    from msgutil.sim.mission import run_mission
 
     observed = calibration.calibration_utilities(FIELD, SIM_HYPER, SPEC, {"high": SETS["high"]}, [7], "per_teammate")
     steps = run_mission(FIELD, SIM_HYPER, SPEC, "always", SETS["high"], 7, record=("reward", "ego_reward")).steps
@@ -225,7 +225,7 @@ def test_own_run_thresholds_are_fixed_point_iterates_of_each_method():
 
 
 def test_read_thresholds_serves_per_method_thresholds(tmp_path):
-    from msgutil.utility import threshold_for
+    from msgutil.sim.utility import threshold_for
 
     path = tmp_path / "thresholds.yaml"
     experiment.write_yaml(
@@ -247,7 +247,7 @@ def test_read_thresholds_serves_per_method_thresholds(tmp_path):
 def test_calibrate_stage_writes_per_method_own_run_thresholds(tmp_path, per_set):
     """runs: own with per_teammate, pooled or per set: thresholds.yaml holds an Action threshold
     and the rounds, and read_thresholds serves them to every cell."""
-    from msgutil import pipeline
+    from msgutil.stages import calibration as pipeline
     from msgutil.config import validate
 
     config = validate(

@@ -9,7 +9,9 @@ import pandas as pd
 import pytest
 import yaml
 
-from msgutil import analysis, claims, inference, plots, reporting, report, study_report
+from msgutil.stats import analysis, claims, inference
+from msgutil.reports import plots, replication as report, study as study_report
+from msgutil.stages import outputs as reporting
 
 REPORTED = Path(__file__).resolve().parents[1] / "paper" / "reported.yaml"
 SETS = ("quartiles", "median_extrema", "extrema")

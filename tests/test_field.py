@@ -1,4 +1,4 @@
-"""Tests of msgutil.field: reading bands, normalising, discretising onto the X# lattice."""
+"""Tests of msgutil.data.field: reading bands, normalising, discretising onto the X# lattice."""
 
 from pathlib import Path
 
@@ -10,9 +10,9 @@ from rasterio.crs import CRS
 from rasterio.transform import Affine
 
 from msgutil import config
-from msgutil.field import Field, RasterError, discretise
-from msgutil.quicklook import quicklook
-from msgutil.raster import build_field, normalise, read_band
+from msgutil.data.field import Field, RasterError, discretise
+from msgutil.data.quicklook import quicklook
+from msgutil.data.raster import build_field, normalise, read_band
 
 ROOT = Path(__file__).resolve().parents[1]
 JASPER = ROOT / "data" / "jasper_ridge"  # the in-repo copy (data/README.md)

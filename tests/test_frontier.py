@@ -6,7 +6,9 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from msgutil import experiment, frontier, pipeline
+from msgutil.experiment import cells as experiment
+from msgutil.stats import frontier
+from msgutil.stages import calibration as pipeline
 
 SETS = ("quartiles", "extrema")
 

@@ -6,8 +6,8 @@ from numpy.testing import assert_allclose, assert_array_equal
 from sklearn.gaussian_process import GaussianProcessRegressor
 from sklearn.gaussian_process.kernels import RBF, ConstantKernel
 
-from msgutil.gp import Hyper, Lattice, LatticeGP
-from msgutil.reference import DenseGP
+from msgutil.sim.gp import Hyper, Lattice, LatticeGP
+from msgutil.sim.reference import DenseGP
 
 
 def random_lattice(rng, mean=0.4):
@@ -135,7 +135,7 @@ def test_memo_keys_tell_point_sets_of_other_dtypes_and_lengths_apart(small_latti
 
 
 def test_pooled_mean_without_convergence_raises(monkeypatch, small_lattice):
-    monkeypatch.setattr("msgutil.gp.cg", lambda *args, **kwargs: (np.zeros(3), 30))
+    monkeypatch.setattr("msgutil.sim.gp.cg", lambda *args, **kwargs: (np.zeros(3), 30))
     with pytest.raises(RuntimeError, match="conjugate gradients"):
         LatticeGP.pooled_mean_lattice(small_lattice, np.array([0, 1, 2]), np.array([0, 1, 2]), np.ones(3))
 

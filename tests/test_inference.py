@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from msgutil import analysis, inference
+from msgutil.stats import analysis, inference
 
 SETS = ("quartiles", "median_extrema", "extrema")
 METHODS = ("action", "always", "ego_reward", "never", "reward")

@@ -21,7 +21,7 @@ from pathlib import Path
 import pytest
 
 from msgutil import config as config_mod
-from msgutil.experiment import cells
+from msgutil.experiment.cells import cells
 
 ROOT = Path(__file__).resolve().parents[1]
 SMALL = ["--configfile", "config/config.yaml", "config/small.yaml"]

@@ -1,5 +1,5 @@
 """Whole missions: counting bounds, paths, launch, beliefs, common random numbers, determinism,
-and the fast simulator against the slow reference (msgutil.reference)."""
+and the fast simulator against the slow reference (msgutil.sim.reference)."""
 
 import math
 from collections import Counter
@@ -9,13 +9,13 @@ import numpy as np
 import pytest
 
 from conftest import SIM_HYPER, corner_invalid, make_field
-from msgutil.gp import Lattice, LatticeGP
-from msgutil.mission import MissionSpec, grid_of, launch_cells, run_mission
-from msgutil.objective import Objective
-from msgutil.network import p_estimated, p_success
-from msgutil.reference import run_reference_mission
-from msgutil.streams import stream
-from msgutil.utility import Context, Message, Teammate, decide, expected_utility, get_utility, threshold_for
+from msgutil.sim.gp import Lattice, LatticeGP
+from msgutil.sim.mission import MissionSpec, grid_of, launch_cells, run_mission
+from msgutil.sim.objective import Objective
+from msgutil.sim.network import p_estimated, p_success
+from msgutil.sim.reference import run_reference_mission
+from msgutil.sim.streams import stream
+from msgutil.sim.utility import Context, Message, Teammate, decide, expected_utility, get_utility, threshold_for
 
 METHODS = ["action", "always", "ego_reward", "never", "reward"]
 Q = (0.5, 0.9, 0.99)

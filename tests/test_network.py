@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from msgutil.network import delivered, p_estimated, p_success
-from msgutil.streams import stream
+from msgutil.sim.network import delivered, p_estimated, p_success
+from msgutil.sim.streams import stream
 
 PARAMS = [(0.4, 15.0), (1.0, 10.0), (0.1, 30.0)]
 

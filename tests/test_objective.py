@@ -9,12 +9,12 @@ from numpy.testing import assert_allclose, assert_array_equal
 from scipy.stats import norm
 
 from conftest import SIM_HYPER, corner_invalid, make_field
-from msgutil.gp import Lattice, LatticeGP
-from msgutil.mission import grid_of
-from msgutil.objective import Objective, quantile_se
-from msgutil.planner import MOVES, best_moves, plan, planning_scores
-from msgutil.reference import D_ROUNDING_RTOL, DenseGP, ReferenceObjective, reference_quantile_se
-from msgutil.streams import stream
+from msgutil.sim.gp import Lattice, LatticeGP
+from msgutil.sim.mission import grid_of
+from msgutil.sim.objective import Objective, quantile_se
+from msgutil.sim.planner import MOVES, best_moves, plan, planning_scores
+from msgutil.sim.reference import D_ROUNDING_RTOL, DenseGP, ReferenceObjective, reference_quantile_se
+from msgutil.sim.streams import stream
 
 QUANTILE_SETS = [(0.25, 0.5, 0.75), (0.5, 0.9, 0.99), (0.9, 0.95, 0.99)]
 
@@ -128,7 +128,7 @@ def tie_set(scores, candidates, rtol, atol=0.0):
 
 
 def d_rounding(objective, gp):
-    """Absolute rounding allowance of the exact formula's d (msgutil.reference.D_ROUNDING_RTOL)."""
+    """Absolute rounding allowance of the exact formula's d (msgutil.sim.reference.D_ROUNDING_RTOL)."""
     return 2 * D_ROUNDING_RTOL * float(np.mean(objective.se(gp)))
 
 

@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from msgutil.field import Field
+from msgutil.data.field import Field
 
 ROOT = Path(__file__).resolve().parents[1]
 JASPER = ROOT / "data" / "jasper_ridge" / "jasperRidge2_R198.img"

@@ -6,7 +6,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from msgutil import analysis, plots
+from msgutil.stats import analysis
+from msgutil.reports import plots
 
 METHODS = ["action", "always", "ego_reward", "never", "reward"]
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"

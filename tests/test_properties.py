@@ -8,13 +8,13 @@ from conftest import SIM_HYPER, make_field
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from msgutil.field import discretise
-from msgutil.gp import Lattice, LatticeGP
-from msgutil.mission import MissionSpec, grid_of, run_mission
-from msgutil.network import delivered, p_estimated, p_success
-from msgutil.objective import Objective
-from msgutil.planner import MOVES, plan
-from msgutil.utility import decide, expected_utility
+from msgutil.data.field import discretise
+from msgutil.sim.gp import Lattice, LatticeGP
+from msgutil.sim.mission import MissionSpec, grid_of, run_mission
+from msgutil.sim.network import delivered, p_estimated, p_success
+from msgutil.sim.objective import Objective
+from msgutil.sim.planner import MOVES, plan
+from msgutil.sim.utility import decide, expected_utility
 
 etas = st.floats(0.01, 5.0)
 radii = st.floats(1.0, 100.0)

@@ -1,12 +1,13 @@
-"""Tests of msgutil.provenance: the SHA256SUMS manifest and the field stage's checksum check."""
+"""Tests of msgutil.data.provenance: the SHA256SUMS manifest and the field stage's checksum check."""
 
 import hashlib
 from pathlib import Path
 
 import pytest
 
-from msgutil import config, pipeline
-from msgutil.provenance import MANIFEST, ChecksumError, inputs, read_manifest, sha256, verify
+from msgutil import config
+from msgutil.stages import calibration as pipeline
+from msgutil.data.provenance import MANIFEST, ChecksumError, inputs, read_manifest, sha256, verify
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "data" / "jasper_ridge"

@@ -9,11 +9,15 @@ import pandas as pd
 import pytest
 from conftest import SIM_HYPER, make_field
 
-from msgutil import analysis, config, experiment, files, objective, pipeline
-from msgutil.analysis import CellFileError
-from msgutil.gp import Hyper, Lattice, LatticeGP, NumericalError
-from msgutil.mission import MissionSpec, check_counts, run_mission
-from msgutil.utility import decide, expected_utility
+from msgutil import config, files
+from msgutil.stats import analysis
+from msgutil.experiment import cells as experiment
+from msgutil.sim import objective
+from msgutil.stages import calibration as pipeline
+from msgutil.stats.analysis import CellFileError
+from msgutil.sim.gp import Hyper, Lattice, LatticeGP, NumericalError
+from msgutil.sim.mission import MissionSpec, check_counts, run_mission
+from msgutil.sim.utility import decide, expected_utility
 
 SPEC = MissionSpec(n_robots=3, budget=3)
 
@@ -252,7 +256,7 @@ def test_non_positive_definite_factor_raises():
 
 
 def test_non_converging_cg_raises_naming_the_cell(monkeypatch):
-    monkeypatch.setattr("msgutil.gp.cg", lambda *args, **kwargs: (np.zeros(len(args[1])), 30))
+    monkeypatch.setattr("msgutil.sim.gp.cg", lambda *args, **kwargs: (np.zeros(len(args[1])), 30))
     with pytest.raises(NumericalError, match=r"seed 1, handshake True, final estimate: pooled GP: conjugate gradients"):
         run_mission(make_field(6, 2), SIM_HYPER, SPEC, "always", [0.5], seed=1, handshake=True)
 
@@ -273,7 +277,7 @@ def test_check_counts(method, attempted, successful, ok):
 
 def test_every_mission_runs_the_count_check(monkeypatch):
     seen = []
-    monkeypatch.setattr("msgutil.mission.check_counts", lambda summary, method: seen.append(method))
+    monkeypatch.setattr("msgutil.sim.mission.check_counts", lambda summary, method: seen.append(method))
     run_mission(make_field(6, 2), SIM_HYPER, SPEC, "never", [0.5], seed=0)
     assert seen == ["never"]
 

@@ -8,7 +8,8 @@ import pytest
 import yaml
 
 import msgutil
-from msgutil import analysis, report
+from msgutil.stats import analysis
+from msgutil.reports import replication as report
 
 REPORTED = Path(__file__).resolve().parents[1] / "paper" / "reported.yaml"
 

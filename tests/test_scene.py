@@ -1,4 +1,4 @@
-"""Tests of msgutil.scene: the deterministic synthetic scene (full frame or lake)."""
+"""Tests of msgutil.data.scene: the deterministic synthetic scene (full frame or lake)."""
 
 import numpy as np
 import pytest
@@ -6,8 +6,8 @@ import rasterio
 from scipy.stats import skew
 
 from msgutil.config import validate
-from msgutil.raster import build_field, read_band
-from msgutil.scene import LAKE_FRACTION, NODATA, lake_mask, make_scene, noise_sd, shoreline_radius
+from msgutil.data.raster import build_field, read_band
+from msgutil.data.scene import LAKE_FRACTION, NODATA, lake_mask, make_scene, noise_sd, shoreline_radius
 
 # The schema's scene defaults (config/config.yaml).
 SCENE = {

@@ -14,7 +14,7 @@ from msgutil.config import (
     subset,
     validate,
 )
-from msgutil.experiment import batches, cell_from_stem, cells
+from msgutil.experiment.cells import batches, cell_from_stem, cells
 
 
 def base(**study) -> dict:

@@ -8,11 +8,11 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from conftest import SIM_HYPER, corner_invalid, make_field
-from msgutil.gp import Lattice, LatticeGP
-from msgutil.mission import grid_of
-from msgutil.objective import Objective
-from msgutil.reference import REFERENCE_UTILITIES, DenseGP, reference_greedy_moves
-from msgutil.utility import (
+from msgutil.sim.gp import Lattice, LatticeGP
+from msgutil.sim.mission import grid_of
+from msgutil.sim.objective import Objective
+from msgutil.sim.reference import REFERENCE_UTILITIES, DenseGP, reference_greedy_moves
+from msgutil.sim.utility import (
     UTILITIES,
     Context,
     Knowledge,

@@ -1,4 +1,4 @@
-"""Tests of msgutil.water: NDWI, the water mask and the masked field, on synthetic rasters
+"""Tests of msgutil.data.water: NDWI, the water mask and the masked field, on synthetic rasters
 with known water pixels and on the Jasper Ridge scene."""
 
 from pathlib import Path
@@ -9,11 +9,12 @@ from matplotlib.figure import Figure
 from numpy.testing import assert_allclose, assert_array_equal
 from test_field import write_tif
 
-from msgutil import config, pipeline
-from msgutil.field import Field, RasterError
-from msgutil.quicklook import outline
-from msgutil.scene import make_scene
-from msgutil.water import masked_field, ndwi, water_mask
+from msgutil import config
+from msgutil.stages import calibration as pipeline
+from msgutil.data.field import Field, RasterError
+from msgutil.data.quicklook import outline
+from msgutil.data.scene import make_scene
+from msgutil.data.water import masked_field, ndwi, water_mask
 
 ROOT = Path(__file__).resolve().parents[1]
 WAVELENGTHS = [400, 560, 860]

@@ -10,10 +10,10 @@ from pathlib import Path
 from threadpoolctl import threadpool_limits
 
 from msgutil import config as config_mod
-from msgutil import experiment
-from msgutil.field import Field
+from msgutil.experiment import cells as experiment
+from msgutil.data.field import Field
 from msgutil.config import DEFAULT_CONFIG, OUTPUT_FILES, output_path
-from msgutil.utility import UTILITIES, threshold_for
+from msgutil.sim.utility import UTILITIES, threshold_for
 
 
 def _hyper(args, config):

@@ -1,6 +1,6 @@
 """Configuration: load, merge, fill defaults and validate against the JSON Schema.
 
-The schema (``msgutil/data/config.schema.yaml``, linked from
+The schema (``msgutil/schemas/config.schema.yaml``, linked from
 ``workflow/schemas/``) is the single source of keys, types and defaults.
 Errors name the offending key as a dotted path, e.g. ``experiment.quantile_sets.bad[0]``.
 """
@@ -14,7 +14,7 @@ from pathlib import Path
 import jsonschema
 import yaml
 
-SCHEMA_RESOURCE = "data/config.schema.yaml"
+SCHEMA_RESOURCE = "schemas/config.schema.yaml"
 DEFAULT_CONFIG = "config/config.yaml"
 # Pipeline outputs that other tools (msgutil simulate, msgutil bench) read, relative to output.dir.
 OUTPUT_FILES = {

@@ -22,8 +22,8 @@ from msgutil.config import (
     subset,
     validate,
 )
-from msgutil import provenance
-from msgutil.experiment import batches
+from msgutil.data import provenance
+from msgutil.experiment.cells import batches
 
 try:
     _validated = validate(config)

@@ -1,5 +1,5 @@
 # Cell jobs: one generated rule per batch of at most compute.cells_per_batch cells
-# (msgutil.experiment.batches), each cell with its own JSON summary and step log.
+# (msgutil.experiment.cells.batches), each cell with its own JSON summary and step log.
 # A cell is rerun through its batch (snakemake -f <cell json>); an interrupted
 # run resumes without redoing the batches that finished.
 

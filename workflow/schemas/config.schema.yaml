@@ -1,1 +1,1 @@
-../../src/msgutil/data/config.schema.yaml
+../../src/msgutil/schemas/config.schema.yaml

@@ -1,6 +1,6 @@
 """rule calibrate: message thresholds from missions that send every message."""
 
-from msgutil import pipeline
+from msgutil.stages import calibration as pipeline
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

@@ -1,6 +1,6 @@
 """rule collect: all cells into one table of cells and one of steps."""
 
-from msgutil import pipeline
+from msgutil.stages import calibration as pipeline
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

@@ -1,6 +1,6 @@
 """rule environments_report: results/environments.md, a section per environment."""
 
-from msgutil import reporting
+from msgutil.stages import outputs as reporting
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

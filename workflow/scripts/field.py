@@ -1,6 +1,6 @@
 """rule field: preprocess the raster's band into the field."""
 
-from msgutil import pipeline
+from msgutil.stages import calibration as pipeline
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

@@ -2,7 +2,7 @@
 
 from pathlib import Path
 
-from msgutil import reporting
+from msgutil.stages import outputs as reporting
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

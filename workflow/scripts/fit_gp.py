@@ -1,6 +1,6 @@
 """rule fit_gp: GP hyperparameters from the pilot survey."""
 
-from msgutil import pipeline
+from msgutil.stages import calibration as pipeline
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

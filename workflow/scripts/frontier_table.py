@@ -1,6 +1,6 @@
 """rule frontier_table: load and RMSE change with seed-bootstrap CIs per method and percentile."""
 
-from msgutil import reporting
+from msgutil.stages import outputs as reporting
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

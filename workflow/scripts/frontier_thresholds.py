@@ -1,6 +1,6 @@
 """rule frontier_thresholds: T_rw and T_ego at one percentile of the calibration utilities."""
 
-from msgutil import pipeline
+from msgutil.stages import calibration as pipeline
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

@@ -1,6 +1,6 @@
 """rule match_environment: the candidate scene whose Always row is closest to the paper's."""
 
-from msgutil import pipeline
+from msgutil.stages import calibration as pipeline
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

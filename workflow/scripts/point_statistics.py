@@ -1,6 +1,6 @@
 """rule point_statistics: the claims, Table I with CIs and the handshake over seeds of one root."""
 
-from msgutil import reporting
+from msgutil.stages import outputs as reporting
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

@@ -1,6 +1,6 @@
 """rule replication_report: <root>/replication.md."""
 
-from msgutil import reporting
+from msgutil.stages import outputs as reporting
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

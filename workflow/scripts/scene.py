@@ -1,6 +1,6 @@
 """rule scene: write the synthetic lake scene (the matched point's scene settings from its choice)."""
 
-from msgutil import pipeline
+from msgutil.stages import calibration as pipeline
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

@@ -1,6 +1,6 @@
 """rules simulate_*: one batch of method x quantile set x seed x handshake cells."""
 
-from msgutil import experiment
+from msgutil.experiment import cells as experiment
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

@@ -1,6 +1,6 @@
 """rule table: Table I (CSV, Markdown, LaTeX)."""
 
-from msgutil import reporting
+from msgutil.stages import outputs as reporting
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):

@@ -4,7 +4,7 @@ Sections of the JSON report (results/bench/bench.json, sorted keys):
 
 - ``machine``: CPU model, cores, library versions, BLAS (threadpoolctl), date, load average;
 - ``fast``: per-method median wall time of the default cell (``--repeats`` runs);
-- ``reference``: the reference implementation (msgutil.reference: scikit-learn
+- ``reference``: the reference implementation (msgutil.sim.reference: scikit-learn
   refit + dense prediction) on the same cells (every method unless
   ``--reference-methods``), the speed-up over the fast median and whether it
   reproduced attempted/successful/paths exactly; the speed-up target is judged
@@ -51,15 +51,15 @@ from threadpoolctl import threadpool_info, threadpool_limits
 
 from msgutil import config as config_mod
 from msgutil.config import DEFAULT_CONFIG, OUTPUT_FILES, output_path
-from msgutil import experiment
-from msgutil import gp, mission, objective, planner, utility
-from msgutil.experiment import write_json
-from msgutil.field import Field
-from msgutil.field import synthetic
-from msgutil.mission import MissionSpec
-from msgutil.mission import launch_cells
-from msgutil.reference import run_reference_mission
-from msgutil.utility import THRESHOLD_NAMES, threshold_for
+from msgutil.experiment import cells as experiment
+from msgutil.sim import gp, mission, objective, planner, utility
+from msgutil.experiment.cells import write_json
+from msgutil.data.field import Field
+from msgutil.data.field import synthetic
+from msgutil.sim.mission import MissionSpec
+from msgutil.sim.mission import launch_cells
+from msgutil.sim.reference import run_reference_mission
+from msgutil.sim.utility import THRESHOLD_NAMES, threshold_for
 
 DEFAULT_OUT = "results/bench/bench.json"
 QUANTILE_SET = "extrema"
@@ -642,7 +642,7 @@ def bench_pipeline(config: dict, cores: int, log) -> dict:
     ``ideal_s`` = fit_gp + calibrate + (summed cell compute) / cores: what a DAG with no
     per-job overhead and perfect packing would take after the field stage.
     """
-    from msgutil import pipeline  # noqa: PLC0415 - the plotting stack stays out of the cell benchmarks
+    from msgutil.stages import calibration as pipeline  # noqa: PLC0415 - the plotting stack stays out of the cell benchmarks
 
     tmp = Path(tempfile.mkdtemp(prefix="msgutil-bench-pipeline-"))
     try:
@@ -900,11 +900,3 @@ def command(args_ns) -> int:
     print(f"\nwrote {args_ns.out}")
     return 0
 
-
-if __name__ == "__main__":
-    if len(sys.argv) == 3 and sys.argv[1] == "--worker":
-        print(json.dumps(worker(json.loads(sys.argv[2]))), flush=True)
-        sys.exit(0)
-    parser = argparse.ArgumentParser(prog="python -m msgutil.bench", description=__doc__)
-    add_arguments(parser)
-    sys.exit(command(parser.parse_args()))

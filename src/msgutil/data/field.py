@@ -2,7 +2,7 @@
 
 :func:`discretise` lays a ``G x G`` grid of cells over a normalised image and reads each
 cell's ``k x k`` sub-cell centres by nearest pixel: the ``(G*k, G*k)`` lattice X# and its
-noise-free values Y#, whatever the raster resolution. ``msgutil.raster`` makes the image
+noise-free values Y#, whatever the raster resolution. ``msgutil.data.raster`` makes the image
 from a hyperspectral raster.
 
 Conventions: cell ``(i, j)`` = (row, col), lattice point ``(r, c)``; row 0 is the top of the

@@ -12,7 +12,7 @@ import hashlib
 import re
 from pathlib import Path
 
-from msgutil.field import RasterError
+from msgutil.data.field import RasterError
 
 MANIFEST = "SHA256SUMS"
 _LINE = re.compile(r"^([0-9a-fA-F]{64}) [ *](.+)$")

@@ -1,6 +1,6 @@
 """The field stage's quick-look PNG (matplotlib only, so the field job stays light).
 
-Kept apart from ``msgutil.plots`` (the paper's figures, with seaborn's style), whose
+Kept apart from ``msgutil.reports.plots`` (the paper's figures, with seaborn's style), whose
 import costs the field stage, on the critical path, more than drawing does.
 """
 
@@ -12,7 +12,7 @@ import matplotlib
 import numpy as np
 from matplotlib.figure import Figure
 
-from msgutil.field import Field
+from msgutil.data.field import Field
 from msgutil.files import atomic_path
 
 matplotlib.use("Agg")

@@ -6,7 +6,7 @@ The pipeline calls :func:`build_field` with the validated ``config["field"]``:
    band nearest ``band_nm`` (or ``band_index``), applies scale factors and masks invalid
    pixels (nodata, masked, non-finite) as NaN;
 2. :func:`normalise` clips to percentiles of the valid pixels and rescales to [0, 1];
-3. :func:`msgutil.field.discretise` samples it onto the X# lattice.
+3. :func:`msgutil.data.field.discretise` samples it onto the X# lattice.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ import rasterio
 from rasterio.errors import RasterioError
 from rasterio.windows import Window
 
-from msgutil.field import Field, RasterError, discretise
+from msgutil.data.field import Field, RasterError, discretise
 
 # Units GDAL / ENVI headers use for wavelengths, as factors to nanometres.
 _UNITS_TO_NM = {
@@ -228,7 +228,7 @@ def build_field(cfg_field: dict, valid: np.ndarray | None = None) -> Field:
     if raster is None:
         raise ValueError(
             "field.raster is None: generate the synthetic scene first (rule `scene`, "
-            "msgutil.scene.make_scene) and pass its path as field.raster"
+            "msgutil.data.scene.make_scene) and pass its path as field.raster"
         )
     band = read_band(
         raster,

@@ -14,8 +14,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from msgutil.field import Field, RasterError
-from msgutil.raster import build_field, read_band
+from msgutil.data.field import Field, RasterError
+from msgutil.data.raster import build_field, read_band
 
 
 class WaterMask(NamedTuple):

@@ -16,11 +16,11 @@ from scipy.linalg import cho_solve, cholesky
 from scipy.linalg.lapack import dpotri
 from scipy.optimize import minimize
 
-from msgutil.field import Field
-from msgutil.gp import Hyper, Lattice
-from msgutil.mission import MissionSpec, grid_of, run_mission
-from msgutil.streams import stream
-from msgutil.utility import THRESHOLD_METHODS, THRESHOLD_NAMES, THRESHOLD_OF
+from msgutil.data.field import Field
+from msgutil.sim.gp import Hyper, Lattice
+from msgutil.sim.mission import MissionSpec, grid_of, run_mission
+from msgutil.sim.streams import stream
+from msgutil.sim.utility import THRESHOLD_METHODS, THRESHOLD_NAMES, THRESHOLD_OF
 
 # Projected-gradient norm at which the hyperparameter fit stops (NLL per unit of log parameter).
 FIT_GTOL = 1e-6

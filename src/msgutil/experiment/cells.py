@@ -2,7 +2,7 @@
 
 Also the file formats that connect the pipeline's stages: calibrated GP
 hyperparameters and thresholds (YAML) and one JSON summary plus one CSV step
-log per cell (``msgutil.analysis.collect`` gathers them into tables).
+log per cell (``msgutil.stats.analysis.collect`` gathers them into tables).
 """
 
 from __future__ import annotations
@@ -15,11 +15,11 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from msgutil.field import Field
+from msgutil.data.field import Field
 from msgutil.files import atomic_path, write_text
-from msgutil.gp import Hyper, NumericalError
-from msgutil.mission import MissionResult, MissionSpec, run_mission
-from msgutil.utility import THRESHOLD_METHODS, THRESHOLD_NAMES, threshold_for
+from msgutil.sim.gp import Hyper, NumericalError
+from msgutil.sim.mission import MissionResult, MissionSpec, run_mission
+from msgutil.sim.utility import THRESHOLD_METHODS, THRESHOLD_NAMES, threshold_for
 
 CELL_KEYS = ["method", "quantile_set", "seed", "handshake"]
 HANDSHAKE_DIR = {False: "no_handshake", True: "handshake"}

@@ -1,4 +1,4 @@
-"""The paper's figures from analysis frames (see ``msgutil.analysis``).
+"""The paper's figures from analysis frames (see ``msgutil.stats.analysis``).
 
 Every function takes a path stem and writes ``<stem>.pdf`` and ``<stem>.png``.
 Figures are built on ``matplotlib.figure.Figure`` (no pyplot state, Agg
@@ -20,9 +20,9 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Rectangle
 
-from msgutil import claims as claim_verdicts
+from msgutil.stats import claims as claim_verdicts
 from msgutil.files import atomic_path
-from msgutil.analysis import (
+from msgutil.stats.analysis import (
     format_number,
     DISPLAY_NAMES,
     handshake_pairs,

@@ -15,8 +15,8 @@ import math
 import pandas as pd
 
 from msgutil import __version__
-from msgutil.analysis import TABLE_COLUMNS, format_number, table_markdown
-from msgutil.inference import ENTRY_LABELS, format_ci
+from msgutil.stats.analysis import TABLE_COLUMNS, format_number, table_markdown
+from msgutil.stats.inference import ENTRY_LABELS, format_ci
 
 SUPPORTED, PARTLY, NOT_SUPPORTED, NOT_EVALUABLE = "supported", "partly", "not supported", "not evaluable"
 PROPOSED = ("Action", "Ego-reward", "Reward")

@@ -15,10 +15,10 @@ import math
 
 import pandas as pd
 
-from msgutil import claims as cl
-from msgutil import frontier as fr
-from msgutil.analysis import format_number
-from msgutil.report import table_ci_section
+from msgutil.stats import claims as cl
+from msgutil.stats import frontier as fr
+from msgutil.stats.analysis import format_number
+from msgutil.reports.replication import table_ci_section
 
 LEVEL_RULES = {
     cl.REPRODUCED: "the 95% CI lies on the paper's side of 0 and holds the paper's value",

@@ -15,13 +15,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from msgutil.field import Field
-from msgutil.gp import Hyper, Lattice, LatticeGP, NumericalError
-from msgutil.network import delivered, p_estimated
-from msgutil.objective import Objective
-from msgutil.planner import Grid, plan
-from msgutil.streams import stream
-from msgutil.utility import Context, Knowledge, Message, Teammate, decide, expected_utility, get_utility, threshold_for
+from msgutil.data.field import Field
+from msgutil.sim.gp import Hyper, Lattice, LatticeGP, NumericalError
+from msgutil.sim.network import delivered, p_estimated
+from msgutil.sim.objective import Objective
+from msgutil.sim.planner import Grid, plan
+from msgutil.sim.streams import stream
+from msgutil.sim.utility import Context, Knowledge, Message, Teammate, decide, expected_utility, get_utility, threshold_for
 
 MAX_LAUNCH_DRAWS = 10_000
 
@@ -164,7 +164,7 @@ def run_mission(
 
     gp_class, objective_class and utilities (a name -> utility mapping replacing
     the registry) let tests run the same mission on the slow reference
-    implementation (msgutil.reference); keep_state keeps the final robots and
+    implementation (msgutil.sim.reference); keep_state keeps the final robots and
     the first-hand measurements in the result.
     """
     lookup = get_utility if utilities is None else utilities.__getitem__

@@ -16,7 +16,7 @@ import weakref
 
 import numpy as np
 
-from msgutil.gp import LatticeGP, NumericalError
+from msgutil.sim.gp import LatticeGP, NumericalError
 
 INV_SQRT_2PI = 1.0 / np.sqrt(2.0 * np.pi)
 

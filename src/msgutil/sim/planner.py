@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from msgutil.gp import LatticeGP
-from msgutil.objective import Objective
+from msgutil.sim.gp import LatticeGP
+from msgutil.sim.objective import Objective
 
 # (d_row, d_col): +x, -x, +y, -y
 MOVES = ((0, 1), (0, -1), (1, 0), (-1, 0))

@@ -1,8 +1,8 @@
 """The slow, obvious reference implementation: oracle for tests, baseline for benchmarks.
 
 Everything here is written the plain way from the paper's equations, sharing
-no numerical code with the fast simulator (msgutil.gp, msgutil.objective,
-msgutil.planner, msgutil.utility):
+no numerical code with the fast simulator (msgutil.sim.gp, msgutil.sim.objective,
+msgutil.sim.planner, msgutil.sim.utility):
 
 - :class:`DenseGP` refits scikit-learn's ``GaussianProcessRegressor`` on all
   its data at every ``extend`` and predicts every point of X# densely;
@@ -11,7 +11,7 @@ msgutil.planner, msgutil.utility):
 - the reference utilities (eq. 6-10) refit GP^j from the data M^j (plus the
   message) and, for Action, recompute j's greedy choice with the *full*
   objective f(X; mu(X), GP) of every candidate (not the variance shortcut);
-- :func:`run_reference_mission` runs ``msgutil.mission.run_mission`` with all of
+- :func:`run_reference_mission` runs ``msgutil.sim.mission.run_mission`` with all of
   the above injected.
 
 Only for small grids: each DenseGP costs a dense |X#| x n kernel.
@@ -27,9 +27,9 @@ from scipy.stats import gaussian_kde
 from sklearn.gaussian_process import GaussianProcessRegressor
 from sklearn.gaussian_process.kernels import RBF, ConstantKernel
 
-from msgutil.gp import Lattice
-from msgutil.mission import run_mission
-from msgutil.utility import Context, Message, Teammate
+from msgutil.sim.gp import Lattice
+from msgutil.sim.mission import run_mission
+from msgutil.sim.utility import Context, Message, Teammate
 
 # The four greedy moves (d_row, d_col): +x, -x, +y, -y (paper, Methods).
 REFERENCE_MOVES = ((0, 1), (0, -1), (1, 0), (-1, 0))
@@ -46,7 +46,7 @@ D_ROUNDING_RTOL = 1e-12
 class DenseGP:
     """Exact GP posterior by scikit-learn, refitted on all data at every ``extend``.
 
-    Same interface as :class:`msgutil.gp.LatticeGP`: ``n``, ``rows``, ``cols``,
+    Same interface as :class:`msgutil.sim.gp.LatticeGP`: ``n``, ``rows``, ``cols``,
     ``y`` ((n,) lattice indices and observations), ``extend``, ``extend_parts``, ``mean_lattice``
     ((ny, nx)), ``pooled_mean_lattice``, ``variance(rows, cols)`` and
     ``predict(rows, cols)``.
@@ -160,7 +160,7 @@ class ReferenceObjective:
         return np.array([self.variance_term(gp, rows, cols) for rows, cols in point_sets])
 
 
-# --- reference utilities (eq. 6-10), same signature as msgutil.utility ----------------------
+# --- reference utilities (eq. 6-10), same signature as msgutil.sim.utility ----------------------
 
 
 def _objective(ctx: Context) -> ReferenceObjective:
@@ -270,7 +270,7 @@ def run_reference_mission(field, hyper, spec, method, quantiles, seed, handshake
                           record=(), keep_state=False):
     """``run_mission`` on DenseGP, ReferenceObjective and the reference utilities.
 
-    The planner (msgutil.planner) still picks moves by the variance shortcut, now
+    The planner (msgutil.sim.planner) still picks moves by the variance shortcut, now
     evaluated on DenseGP; tests prove that shortcut equals the full objective.
     """
     return run_mission(

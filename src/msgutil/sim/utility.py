@@ -13,9 +13,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from msgutil.gp import LatticeGP, NumericalError
-from msgutil.objective import Objective
-from msgutil.planner import Grid, best_moves
+from msgutil.sim.gp import LatticeGP, NumericalError
+from msgutil.sim.objective import Objective
+from msgutil.sim.planner import Grid, best_moves
 
 
 @dataclass

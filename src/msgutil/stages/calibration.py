@@ -1,7 +1,7 @@
 """The pipeline's data and calibration stages as functions of (config, input paths, output paths).
 
 Snakemake's scripts call these; the cell jobs call ``experiment.simulate_batch`` and the
-tables, statistics, figures and reports are ``msgutil.reporting``'s, so the jobs on the
+tables, statistics, figures and reports are ``msgutil.stages.outputs``'s, so the jobs on the
 critical path (scene, field, fit_gp, calibrate) import no plotting or statistics code.
 Each stage receives only the configuration keys its rule passes
 (workflow/rules/common.smk, RULE_KEYS), as a nested dict of the configuration's shape.
@@ -13,12 +13,14 @@ from pathlib import Path
 
 import pandas as pd
 
-from msgutil import analysis, calibration, experiment, provenance
-from msgutil.field import Field
+from msgutil.stats import analysis
+from msgutil.experiment import calibration, cells as experiment
+from msgutil.data import provenance
+from msgutil.data.field import Field
 from msgutil.files import atomic_path
-from msgutil.mission import MissionSpec
-from msgutil.scene import make_scene
-from msgutil.water import masked_field
+from msgutil.sim.mission import MissionSpec
+from msgutil.data.scene import make_scene
+from msgutil.data.water import masked_field
 
 
 def scene(config: dict, out_tif, choice_yaml=None) -> None:
@@ -47,7 +49,7 @@ def field(config: dict, raster, out_npz, out_png) -> None:
     provenance.verify(raster)
     built, mask = masked_field({**config["field"], "raster": str(raster)}, config["mission"]["n_robots"])
     built.save(out_npz)
-    from msgutil.quicklook import quicklook  # noqa: PLC0415 - matplotlib: only this stage draws
+    from msgutil.data.quicklook import quicklook  # noqa: PLC0415 - matplotlib: only this stage draws
 
     quicklook(built, out_png, water=None if mask is None else mask.water)
 

@@ -1,6 +1,6 @@
 """The pipeline's output stages: Table I, the statistics and claims, the figures, the
 replication and study reports and the frontier, each a function of (config or inputs,
-output paths) that a Snakemake script calls (see ``msgutil.pipeline`` for the others).
+output paths) that a Snakemake script calls (see ``msgutil.stages.calibration`` for the others).
 """
 
 from __future__ import annotations
@@ -10,12 +10,14 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from msgutil import analysis, claims, experiment, frontier, inference, plots, report, study_report
+from msgutil.stats import analysis, claims, frontier, inference
+from msgutil.experiment import cells as experiment
+from msgutil.reports import plots, replication as report, study as study_report
 from msgutil.config import MATCHED
-from msgutil.field import Field
+from msgutil.data.field import Field
 from msgutil.files import atomic_path, write_text
-from msgutil.pipeline import read_utilities
-from msgutil.utility import THRESHOLD_NAMES, UTILITIES, threshold_for
+from msgutil.stages.calibration import read_utilities
+from msgutil.sim.utility import THRESHOLD_NAMES, UTILITIES, threshold_for
 
 
 def example_paths(json_paths) -> dict:

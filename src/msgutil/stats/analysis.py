@@ -22,10 +22,10 @@ import math
 import numpy as np
 import pandas as pd
 
-from msgutil.experiment import CELL_KEYS, read_json
+from msgutil.experiment.cells import CELL_KEYS, read_json
 from msgutil.files import atomic_path, write_text
-from msgutil.mission import check_counts
-from msgutil.utility import UTILITIES
+from msgutil.sim.mission import check_counts
+from msgutil.sim.utility import UTILITIES
 
 METHODS = tuple(UTILITIES)  # registry order: action, always, ego_reward, never, reward
 DISPLAY_NAMES = {

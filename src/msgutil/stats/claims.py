@@ -3,7 +3,7 @@
 Each claim of ``paper/reported.yaml`` (``claims``) becomes one or more single
 estimands (``PARTS``), plus the seed-level handshake (for the ``handshake`` claim)
 and the two time trends the paper states. All estimands of a point are computed
-on the same seed resamples (``msgutil.inference``).
+on the same seed resamples (``msgutil.stats.inference``).
 
 Verdicts (``verdict``) separate size from direction. ``side`` is the paper's
 direction: +1 (estimand > 0), -1 (< 0; "does not worsen" claims, ``strict=False``,
@@ -36,8 +36,9 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from msgutil import analysis, inference, report
-from msgutil.report import DELIVERED, ERROR, LOAD, PROPOSED
+from msgutil.stats import analysis, inference
+from msgutil.reports import replication as report
+from msgutil.reports.replication import DELIVERED, ERROR, LOAD, PROPOSED
 
 REPRODUCED, DIRECTION_HOLDS = "reproduced", "direction holds"
 INCONCLUSIVE, CONTRADICTED, NOT_EVALUABLE = "inconclusive", "contradicted", "not evaluable"

@@ -5,7 +5,7 @@ observed on the calibration runs; each (method, percentile) is simulated on ever
 quantile set and evaluation seed without handshake. A frontier row gives the mean
 attempted transmissions (the network load) and the median over (set, seed) pairs of
 the RMSE change against Always, each with a 95% CI from the cluster bootstrap over
-seeds (``msgutil.inference``). Always and Never are the frontier's end points.
+seeds (``msgutil.stats.inference``). Always and Never are the frontier's end points.
 """
 
 from __future__ import annotations
@@ -13,8 +13,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from msgutil import inference
-from msgutil.analysis import DISPLAY_NAMES, no_handshake, method_order, percent_change_vs_always
+from msgutil.stats import inference
+from msgutil.stats.analysis import DISPLAY_NAMES, no_handshake, method_order, percent_change_vs_always
 
 ENDPOINTS = ("always", "never")
 COLUMNS = [

@@ -30,7 +30,7 @@ import pandas as pd
 import scipy.stats
 from statsmodels.stats.multitest import multipletests
 
-from msgutil.analysis import (
+from msgutil.stats.analysis import (
     DISPLAY_NAMES,
     TABLE_COLUMNS,
     no_handshake,
@@ -38,7 +38,7 @@ from msgutil.analysis import (
     method_order,
     percent_change_vs_always,
 )
-from msgutil.streams import stream
+from msgutil.sim.streams import stream
 
 N_RESAMPLES = 2000
 SIGN_FLIP_RESAMPLES = 2**16  # exact up to 16 seeds, seeded Monte Carlo beyond
