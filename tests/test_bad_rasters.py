@@ -15,7 +15,7 @@ from rasterio.crs import CRS
 from rasterio.transform import Affine
 from test_field import field_cfg, write_envi, write_tif
 
-from msgutil.stages import calibration as pipeline
+from msgutil.stages import data as pipeline
 from msgutil.data.field import Field, RasterError
 
 UTM = CRS.from_epsg(32611)

@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from msgutil import config
-from msgutil.stages import calibration as pipeline
+from msgutil.stages import data as pipeline
 from msgutil.data.provenance import MANIFEST, ChecksumError, inputs, read_manifest, sha256, verify
 
 ROOT = Path(__file__).resolve().parents[1]

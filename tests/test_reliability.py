@@ -13,7 +13,7 @@ from msgutil import config, files
 from msgutil.stats import analysis
 from msgutil.experiment import cells as experiment
 from msgutil.sim import objective
-from msgutil.stages import calibration as pipeline
+from msgutil.stages import data as pipeline
 from msgutil.stats.analysis import CellFileError
 from msgutil.sim.gp import Hyper, Lattice, LatticeGP, NumericalError
 from msgutil.sim.mission import MissionSpec, check_counts, run_mission

@@ -10,7 +10,7 @@ from numpy.testing import assert_allclose, assert_array_equal
 from test_field import write_tif
 
 from msgutil import config
-from msgutil.stages import calibration as pipeline
+from msgutil.stages import data as pipeline
 from msgutil.data.field import Field, RasterError
 from msgutil.data.quicklook import outline
 from msgutil.data.scene import make_scene

@@ -1,10 +1,10 @@
 """rule environments_report: results/environments.md, a section per environment."""
 
-from msgutil.stages import outputs as reporting
+from msgutil.stages import outputs
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):
-    reporting.environments(
+    outputs.environments(
         snakemake.params.names,
         snakemake.input.tables_ci,
         snakemake.input.claims,

@@ -2,10 +2,10 @@
 
 from pathlib import Path
 
-from msgutil.stages import outputs as reporting
+from msgutil.stages import outputs
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):
     for pdf in snakemake.output[::2]:
         stem = Path(pdf).with_suffix("")
-        reporting.figure(stem.name, snakemake.input, stem, snakemake.params.example)
+        outputs.figure(stem.name, snakemake.input, stem, snakemake.params.example)

@@ -2,8 +2,8 @@
 
 from pathlib import Path
 
-from msgutil.stages import outputs as reporting
+from msgutil.stages import outputs
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):
-    reporting.frontier_figure(snakemake.input[0], Path(snakemake.output[0]).with_suffix(""))
+    outputs.frontier_figure(snakemake.input[0], Path(snakemake.output[0]).with_suffix(""))

@@ -1,10 +1,10 @@
 """rule frontier_table: load and RMSE change with seed-bootstrap CIs per method and percentile."""
 
-from msgutil.stages import outputs as reporting
+from msgutil.stages import outputs
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):
-    reporting.frontier_table(
+    outputs.frontier_table(
         snakemake.params.config,
         snakemake.input.point,
         dict(zip(snakemake.params.percentiles, snakemake.input.sweep)),

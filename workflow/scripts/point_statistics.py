@@ -1,10 +1,10 @@
 """rule point_statistics: the claims, Table I with CIs and the handshake over seeds of one root."""
 
-from msgutil.stages import outputs as reporting
+from msgutil.stages import outputs
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):
-    reporting.point_statistics(
+    outputs.point_statistics(
         snakemake.params.config,
         snakemake.params.point,
         snakemake.input.cells,

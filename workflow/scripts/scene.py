@@ -1,7 +1,7 @@
 """rule scene: write the synthetic lake scene (the matched point's scene settings from its choice)."""
 
-from msgutil.stages import calibration as pipeline
+from msgutil.stages import data
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):
-    pipeline.scene(snakemake.params.config, snakemake.output[0], next(iter(snakemake.input.choice), None))
+    data.scene(snakemake.params.config, snakemake.output[0], next(iter(snakemake.input.choice), None))

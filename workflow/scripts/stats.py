@@ -1,7 +1,7 @@
 """rule stats: the handshake Wilcoxon signed-rank test."""
 
-from msgutil.stages import outputs as reporting
+from msgutil.stages import outputs
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):
-    reporting.stats(snakemake.input.cells, snakemake.output[0])
+    outputs.stats(snakemake.input.cells, snakemake.output[0])

@@ -2,11 +2,11 @@
 
 from pathlib import Path
 
-from msgutil.stages import outputs as reporting
+from msgutil.stages import outputs
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):
-    reporting.study(
+    outputs.study(
         snakemake.params.points,
         snakemake.input.claims,
         snakemake.input.tables_ci,

@@ -1,7 +1,7 @@
 """rule table: Table I (CSV, Markdown, LaTeX)."""
 
-from msgutil.stages import outputs as reporting
+from msgutil.stages import outputs
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):
-    reporting.table(snakemake.input.cells, *snakemake.output)
+    outputs.table(snakemake.input.cells, *snakemake.output)

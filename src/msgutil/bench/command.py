@@ -642,7 +642,7 @@ def bench_pipeline(config: dict, cores: int, log) -> dict:
     ``ideal_s`` = fit_gp + calibrate + (summed cell compute) / cores: what a DAG with no
     per-job overhead and perfect packing would take after the field stage.
     """
-    from msgutil.stages import calibration as pipeline  # noqa: PLC0415 - the plotting stack stays out of the cell benchmarks
+    from msgutil.stages import calibration as pipeline, data as data_stages  # noqa: PLC0415 - the plotting stack stays out of the cell benchmarks
 
     tmp = Path(tempfile.mkdtemp(prefix="msgutil-bench-pipeline-"))
     try:
@@ -650,8 +650,8 @@ def bench_pipeline(config: dict, cores: int, log) -> dict:
         paths = {name: output_path(cfg, name) for name in OUTPUT_FILES}
         times = {}
         t0 = time.perf_counter()
-        pipeline.scene(cfg, paths["scene"])
-        pipeline.field(cfg, config_mod.raster_path(cfg), paths["field"], tmp / "field.png")
+        data_stages.scene(cfg, paths["scene"])
+        data_stages.field(cfg, config_mod.raster_path(cfg), paths["field"], tmp / "field.png")
         times["scene_field_s"] = time.perf_counter() - t0
         t0 = time.perf_counter()
         pipeline.fit_gp(cfg, paths["field"], paths["gp"])

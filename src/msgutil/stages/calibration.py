@@ -1,6 +1,7 @@
-"""The pipeline's data and calibration stages as functions of (config, input paths, output paths).
+"""The pipeline's calibration stages as functions of (config, input paths, output paths).
 
-Snakemake's scripts call these; the cell jobs call ``experiment.simulate_batch`` and the
+Snakemake's scripts call these; the data stages are ``msgutil.stages.data``'s, the cell jobs
+call ``experiment.simulate_batch``, collecting is ``msgutil.stages.cells``'s, and the
 tables, statistics, figures and reports are ``msgutil.stages.outputs``'s, so the jobs on the
 critical path (scene, field, fit_gp, calibrate) import no plotting or statistics code.
 Each stage receives only the configuration keys its rule passes
@@ -9,49 +10,12 @@ Each stage receives only the configuration keys its rule passes
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pandas as pd
 
-from msgutil.stats import analysis
 from msgutil.experiment import calibration, cells as experiment
-from msgutil.data import provenance
 from msgutil.data.field import Field
 from msgutil.files import atomic_path
 from msgutil.sim.mission import MissionSpec
-from msgutil.data.scene import make_scene
-from msgutil.data.water import masked_field
-
-
-def scene(config: dict, out_tif, choice_yaml=None) -> None:
-    """Write the synthetic lake scene; with ``choice_yaml`` (match_environment's output)
-    its chosen scene settings replace the configured ones."""
-    s = config["scene"] | (experiment.read_yaml(choice_yaml)["scene"] if choice_yaml else {})
-    Path(out_tif).parent.mkdir(parents=True, exist_ok=True)
-    make_scene(
-        out_tif,
-        s["seed"],
-        s["width_px"],
-        s["height_px"],
-        s["extent_m"],
-        s["wavelengths_nm"],
-        s["patch_scales_m"],
-        s["water_fraction"],
-    )
-
-
-def field(config: dict, raster, out_npz, out_png) -> None:
-    """Check the raster's checksums, preprocess its band into the field, write its quick-look.
-
-    Reads ``field`` and ``mission.n_robots`` (the field needs a valid cell per robot).
-    Raises RasterError (or ChecksumError) naming the raster and the problem; writes nothing then.
-    """
-    provenance.verify(raster)
-    built, mask = masked_field({**config["field"], "raster": str(raster)}, config["mission"]["n_robots"])
-    built.save(out_npz)
-    from msgutil.data.quicklook import quicklook  # noqa: PLC0415 - matplotlib: only this stage draws
-
-    quicklook(built, out_png, water=None if mask is None else mask.water)
 
 
 def fit_gp(config: dict, field_npz, out_yaml) -> None:
@@ -128,27 +92,6 @@ def read_utilities(path) -> dict:
     """{utility name: (m,) observed values over all quantile sets} from calibrate's CSV."""
     frame = pd.read_csv(path)
     return {name: group["value"].to_numpy(dtype=float) for name, group in frame.groupby("utility", sort=True)}
-
-
-def collect(json_paths, steps_paths, out_cells, out_steps) -> None:
-    """Collect every cell into Parquet tables (see ``analysis.collect``)."""
-    cells_df, steps_df = analysis.collect(json_paths, steps_paths)
-    for frame, out in ((cells_df, out_cells), (steps_df, out_steps)):
-        with atomic_path(out) as tmp:
-            frame.to_parquet(tmp, index=False)
-
-
-def match_environment(grid: dict, cells_parquets, target: float, out_yaml) -> None:
-    """The paper-matched scene: of the candidate scenes ``grid`` ({name: scene overrides},
-    in the order of ``cells_parquets``, their Always-only collected cells), the one whose
-    mean successful transmissions of Always is closest to ``target`` (first on a tie)."""
-    rows = {}
-    for (name, scene_overrides), path in zip(grid.items(), cells_parquets, strict=True):
-        mean = analysis.always_successful_mean(pd.read_parquet(path))
-        rows[name] = {"scene": scene_overrides, "always_successful_mean": mean, "distance": abs(mean - target)}
-    chosen = min(rows, key=lambda name: rows[name]["distance"])
-    record = {"target_successful": target, "candidates": rows, "chosen": chosen, "scene": rows[chosen]["scene"]}
-    experiment.write_yaml(record, out_yaml)
 
 
 def frontier_thresholds(utilities_csv, percentile: float, out_yaml) -> None:
