@@ -4,7 +4,8 @@ import argparse
 import json
 import sys
 
-from msgutil.bench.command import add_arguments, command, worker
+from msgutil.bench.command import add_arguments, command
+from msgutil.bench.workers import worker
 
 if len(sys.argv) == 3 and sys.argv[1] == "--worker":
     print(json.dumps(worker(json.loads(sys.argv[2]))), flush=True)
