@@ -12,7 +12,7 @@ import pandas as pd
 
 from msgutil.stats import analysis, claims, frontier, inference
 from msgutil.experiment import cells as experiment
-from msgutil.reports import plots, replication as report, study as study_report
+from msgutil.reports import environments as environments_report, plots, replication as report, study as study_report
 from msgutil.config import MATCHED
 from msgutil.data.field import Field
 from msgutil.files import atomic_path, write_text
@@ -177,4 +177,4 @@ def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs:
         }
         for (point, title), table_ci, claims_csv in zip(names.items(), tables_ci, claims_csvs, strict=True)
     }
-    write_text(out_md, study_report.environments_markdown(envs, experiment.read_yaml(reported_yaml), max_load))
+    write_text(out_md, environments_report.environments_markdown(envs, experiment.read_yaml(reported_yaml), max_load))

@@ -1,0 +1,60 @@
+"""The environments report (results/environments.md): per environment, its claims and its
+load-accuracy frontier next to each other."""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+
+from msgutil.stats import frontier as fr
+from msgutil.stats.analysis import format_number
+from msgutil.reports.replication import table_ci_section
+
+
+def _claims_table(rows: pd.DataFrame) -> list[str]:
+    """One point's claims as a Markdown table: paper value, estimate [CI], verdict."""
+    lines = ["| Claim | Paper | Estimate [95% CI] | p (Holm) | Verdict |", "|:---|---:|---:|---:|:---|"]
+    for r in rows.itertuples(index=False):
+        interval = "n/a" if math.isnan(r.estimate) else f"{r.estimate:.4g} [{r.ci_low:.4g}, {r.ci_high:.4g}]"
+        lines.append(f"| {r.claim} | {format_number(r.paper_value, '.4g')} | {interval} | "
+                     f"{format_number(r.p_holm, '.3g')} | **{r.verdict}** |")
+    return lines
+
+
+def _frontier_table(table: pd.DataFrame) -> list[str]:
+    """The frontier's rows as a Markdown table: load and error, each with its CI."""
+    lines = ["| Method | Percentile | T | Attempted [95% CI] | RMSE change % [95% CI] |", "|:---|---:|---:|---:|---:|"]
+    for r in table.itertuples(index=False):
+        pct = "" if math.isnan(r.percentile) else f"{r.percentile:g}"
+        lines.append(
+            f"| {r.method} | {pct} | {format_number(r.threshold, '.3g')} | "
+            f"{r.attempted_mean:.1f} [{r.attempted_ci_low:.1f}, {r.attempted_ci_high:.1f}] | "
+            f"{r.rmse_change_pct:.3g} [{r.rmse_change_ci_low:.3g}, {r.rmse_change_ci_high:.3g}] |"
+        )
+    return lines
+
+
+def environments_markdown(environments: dict, reported: dict, max_load: float) -> str:
+    """results/environments.md: a section per environment (the synthetic default and the real
+    scenes) with Table I and its CIs beside the paper's, every claim's verdict and, where one
+    was run, the load-accuracy frontier and which method dominates where.
+
+    ``environments``: {title: {"point": name, "table_ci": inference.table_one_ci output,
+    "claims": that point's claims.csv frame, "frontier": frontier table or None}}.
+    """
+    lines = [
+        "# The replication in each environment",
+        "",
+        "The synthetic default scene beside the real AVIRIS Jasper Ridge scene, whole and as its "
+        "reservoir alone (study points, 30 seeds each; verdicts as in `study.md`).",
+        "",
+    ]
+    for title, env in environments.items():
+        lines += [f"## {title} (`{env['point']}`)", ""]
+        lines += [table_ci_section(env["table_ci"], reported, f"{title}: Table I with 95% CIs")]
+        lines += [f"### {title}: claims", ""] + _claims_table(env["claims"]) + [""]
+        if env["frontier"] is not None:
+            lines += [f"### {title}: load-accuracy frontier", "", fr.dominance_text(env["frontier"], max_load)]
+            lines += _frontier_table(env["frontier"]) + [""]
+    return "\n".join(lines).rstrip("\n") + "\n"
