@@ -1,4 +1,5 @@
 # Data stage: the synthetic default scene and the field preprocessing.
+from msgutil.data import provenance
 
 
 rule scene:
