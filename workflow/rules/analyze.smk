@@ -45,7 +45,7 @@ rule stats:
 
 rule point_statistics:
     input:
-        reported="paper/reported.yaml",
+        reported=REPORTED,
         cells="{root}/collected/cells.parquet",
         steps="{root}/collected/steps.parquet",
     output:

@@ -66,7 +66,7 @@ rule frontier_figure:
 
 rule environments_report:
     input:
-        reported="paper/reported.yaml",
+        reported=REPORTED,
         tables_ci=[
             f"{POINTS[p]['output']['dir']}/tables/comms_ci.csv" for p in ENVIRONMENTS
         ],

@@ -3,7 +3,7 @@
 
 rule replication_report:
     input:
-        reported="paper/reported.yaml",
+        reported=REPORTED,
         table="{root}/tables/comms.csv",
         table_ci="{root}/tables/comms_ci.csv",
         stats="{root}/stats/handshake_wilcoxon.json",

@@ -33,8 +33,12 @@ def frontier_of(point):
 
 
 def raster_of(wildcards):
-    """The raster a root's field stage reads: field.raster, or that root's synthetic scene."""
-    return raster_path(ROOTS[wildcards.root])
+    """The raster a root's field stage reads: field.raster (a shipped file from the
+    workflow's own location, see shipped), or that root's synthetic scene."""
+    cfg = ROOTS[wildcards.root]
+    return (
+        shipped(cfg["field"]["raster"]) if cfg["field"]["raster"] else raster_path(cfg)
+    )
 
 
 def scene_choice(wildcards):

@@ -24,7 +24,7 @@ rule match_environment:
 
 rule study_summary:
     input:
-        reported="paper/reported.yaml",
+        reported=REPORTED,
         claims=[f"{root}/stats/claims.csv" for root in STUDY_ROOTS],
         tables_ci=[f"{root}/tables/comms_ci.csv" for root in STUDY_ROOTS],
         match=[MATCH_CHOICE] if CANDIDATE_ROOTS else [],
