@@ -39,7 +39,7 @@ pytestmark = pytest.mark.pipeline
 def workdir(path: Path) -> Path:
     """A directory running the repository's workflow (Snakefile or workflow/Snakefile)."""
     path.mkdir(parents=True, exist_ok=True)
-    for name in ("Snakefile", "workflow", "config", "paper"):
+    for name in ("Snakefile", "profiles", "workflow", "config", "paper"):
         if (ROOT / name).exists():
             (path / name).symlink_to(ROOT / name)
     return path

@@ -1,5 +1,6 @@
-# Default workflow profile. Snakemake picks it up by itself (the main Snakefile is
-# workflow/Snakefile); command-line flags override it (e.g. `snakemake --cores 1`),
+# Default workflow profile. Snakemake picks it up by itself (as workflow/profiles/default
+# beside workflow/Snakefile, or as profiles/default, a link to it, beside the top-level
+# Snakefile); command-line flags override it (e.g. `snakemake --cores 1`),
 # and `--workflow-profile none` switches it off.
 cores: 2
 # The cell jobs are generated rules, one per batch (simulate_<root>_<batch>, see
