@@ -1,4 +1,5 @@
 # Table I, the handshake statistics and the claims from the collected cells.
+# Stages: table, stats, point_statistics (msgutil.stages.outputs; msgutil.stats).
 
 
 rule table:

@@ -1,4 +1,5 @@
 # Calibration on seeds disjoint from the evaluation seeds.
+# Stages: fit_gp, calibrate (msgutil.stages.calibration; msgutil.experiment.calibration).
 
 
 rule fit_gp:

@@ -1,5 +1,6 @@
 # Configuration and roots: validation, the output roots and the config keys each rule
 # reads (RULE_KEYS, params_for). Names are in names.smk, paths and cells in paths.smk.
+# Stages: none (configuration, read by every rule file).
 #
 # All rules write under an output root: the default replication's output.dir
 # (`results`) or a study point's directory (`results/study/<point>`). The wildcard

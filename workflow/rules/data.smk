@@ -1,4 +1,5 @@
 # Data stage: the synthetic default scene and the field preprocessing.
+# Stages: scene, field (msgutil.stages.data; msgutil.data).
 from msgutil.data import provenance
 
 

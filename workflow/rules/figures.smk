@@ -1,5 +1,7 @@
 # Figures: one job draws every figure of the paper from the collected cells, apart from
 # the simulations, so a style change reruns no mission (and pays the plotting imports once).
+# Stages: figures (msgutil.stages.outputs.figure; msgutil.reports.plots); rulegraph_dot
+# (snakemake --rulegraph).
 
 
 rule figures:

@@ -2,6 +2,8 @@
 # utility methods swept over percentiles of the point's calibration utilities. Each
 # percentile is a root <point>/frontier/p<pct> whose cells (generated rules in
 # simulate.smk) reuse the point's field and GP; Always and Never are the point's own.
+# Stages: frontier_thresholds (msgutil.stages.calibration), frontier_table, frontier_figure,
+# environments_report (msgutil.stages.outputs; msgutil.stats.frontier, msgutil.reports.environments).
 
 
 rule frontier_thresholds:

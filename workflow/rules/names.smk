@@ -1,6 +1,7 @@
 # Names: a name per output root (rule names, the claims table), the frontier's points
 # and the environments report's titles. Needs config.smk.
 # A name per root for rule names and the claims table.
+# Stages: none (names, read by the rule files).
 ROOT_NAMES = {RESULTS: "replication"}
 ROOT_NAMES |= {cfg["output"]["dir"]: name for name, cfg in POINTS.items()}
 ROOT_NAMES |= {root: f"match_{name}" for name, root in CANDIDATE_ROOTS.items()}

@@ -1,4 +1,5 @@
 # The replication report: the paper's reported numbers next to the regenerated ones.
+# Stages: replication_report (msgutil.stages.outputs; msgutil.reports.replication).
 
 
 rule replication_report:

@@ -1,6 +1,7 @@
 # Paths and cells: each root's cell sources, batches and cell paths, the raster a field
 # stage reads, and the output paths of the default replication and the study. Needs
 # config.smk.
+# Stages: none (paths, read by the rule files).
 import os
 
 from msgutil.config import output_path, raster_path

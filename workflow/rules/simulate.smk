@@ -2,6 +2,8 @@
 # (msgutil.experiment.cells.batches), each cell with its own JSON summary and step log.
 # A cell is rerun through its batch (snakemake -f <cell json>); an interrupted
 # run resumes without redoing the batches that finished.
+# Stages: simulate_<root>_<k> (msgutil.experiment.cells.simulate_batch), collect
+# (msgutil.stages.cells).
 
 
 for _root, _batches in BATCHES.items():

@@ -1,6 +1,8 @@
 # The study: every point of study.points run as a whole replication under
 # study.dir/<point>/ (the rules above, with {root} the point's directory), the
 # paper-matched environment, and the claims of all points side by side.
+# Stages: match_environment (msgutil.stages.cells), study_summary (msgutil.stages.outputs;
+# msgutil.reports.study, msgutil.reports.plots).
 
 
 rule match_environment:
