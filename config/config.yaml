@@ -55,7 +55,7 @@ thresholds:
   source: calibrate         # 25th percentile of observed utilities (paper's procedure)
   percentile: 25
   per_quantile_set: false   # one (T_rw, T_ego) pair for all quantile sets, as in the paper
-  statistic: expected       # percentile of the expected U (eq. 8), as in the paper
+  statistic: expected       # percentile of the expected U (eq. 12), as in the paper
   runs: always              # calibrated on missions that send every message, as in the paper
   reward: 2.8e-4            # paper's T_rw, used only with source: fixed
   ego_reward: 8.3e-5        # paper's T_ego, used only with source: fixed

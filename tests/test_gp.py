@@ -92,7 +92,7 @@ def test_posterior_equals_dense_solve_and_sklearn(seed):
 
 @pytest.mark.parametrize("seed", range(6))
 def test_pooled_mean_equals_dense_solve(seed):
-    """The conjugate-gradient pooled model (eq. 11) matches the direct solve, revisited points included."""
+    """The conjugate-gradient pooled model (eq. 5) matches the direct solve, revisited points included."""
     rng = np.random.default_rng(200 + seed)
     lat = random_lattice(rng)
     rows, cols, y = random_data(rng, lat, int(rng.integers(5, 60)))

@@ -176,7 +176,7 @@ def test_mission_invariants(method, seed, handshake, alpha):
         assert np.array_equal(rows, expect_rows) and np.array_equal(cols, expect_cols)
         assert len(y) == k * k and np.isfinite(y).all()
 
-    # models and beliefs equal their replay from the log; decisions follow eq. 8-9
+    # models and beliefs equal their replay from the log; decisions follow eq. 12-13
     own, belief, believed, expected, recomputed = replay(res, spec, handshake, field, method, Q)
     for i, robot in enumerate(robots):
         assert data_of(robot.model) == own[i]

@@ -1,4 +1,4 @@
-"""The lossy broadcast network: eq. 5 (p_success), eq. 9 (p_estimated), delivery draws."""
+"""The lossy broadcast network: eq. 6 (p_success), eq. 13 (p_estimated), delivery draws."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""Message utilities (eq. 6-10), expected utility (eq. 8-9) and the decision, against the reference."""
+"""Message utilities (eq. 7-11), expected utility (eq. 12-13) and the decision, against the reference."""
 
 import math
 

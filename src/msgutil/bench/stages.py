@@ -60,7 +60,7 @@ STAGE_LABELS = {
     "planning": "mission.plan (planner.plan)",
     "best_moves": "planner.best_moves (from plan and from the action utility)",
     "utilities": "the method's utility function (outermost call)",
-    "final_estimate": "mission.final_estimate (pooled GP, eq. 11)",
+    "final_estimate": "mission.final_estimate (pooled GP, eq. 5)",
 }
 PRIMARY_STAGES = ("gp_extend", "objective", "planning", "utilities")
 

@@ -142,7 +142,7 @@ def step_utilities(steps, statistic: str, name: str | None = None) -> np.ndarray
 
     name None: the deciding method's own U (``utility``) or teammate u^j (``u_<j>``);
     else the recorded utility's U_<name> or u_<name>_<j>. statistic: ``expected`` (U,
-    eq. 8, one per step) or ``per_teammate`` (every teammate's u^j, N - 1 per step).
+    eq. 12, one per step) or ``per_teammate`` (every teammate's u^j, N - 1 per step).
     """
     if statistic == "expected":
         column = "utility" if name is None else f"U_{name}"

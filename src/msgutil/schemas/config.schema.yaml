@@ -206,7 +206,7 @@ properties:
       statistic:
         description: >
           What calibration takes the percentile of: expected = the expected utility U of
-          eq. 8 at every step (the paper); per_teammate = every teammate's finite u^j from
+          eq. 12 at every step (the paper); per_teammate = every teammate's finite u^j from
           the same missions. The decision rule stays U >= T. Only with source: calibrate.
         enum: [expected, per_teammate]
         default: expected

@@ -6,7 +6,7 @@ posterior mean over the whole lattice is ``m + s^2 * Ky[:, R] @ A @ Kx[:, C].T``
 with A the scatter of the weights alpha onto the used rows R and columns C:
 two small matrix products instead of a (|X#|, n) kernel. Models are immutable: ``extend`` returns a new model
 whose Cholesky factor grows by one block, so "this model plus a hypothetical
-message" never touches the original. The pooled model of eq. 11, built once
+message" never touches the original. The pooled model of eq. 5, built once
 from all data, is solved by conjugate gradients on the same factorised product
 instead of a Cholesky factor.
 """
@@ -238,7 +238,7 @@ class LatticeGP:
 
     @staticmethod
     def pooled_mean_lattice(lattice: Lattice, rows, cols, y) -> np.ndarray:
-        """(ny, nx) read-only posterior mean of the GP on all of (rows, cols, y: (n,)) at once (eq. 11).
+        """(ny, nx) read-only posterior mean of the GP on all of (rows, cols, y: (n,)) at once (eq. 5).
 
         Solves (K + noise I) alpha = y - mean by conjugate gradients with the
         product K z = s^2 Ky[R, R] Z Kx[C, C]^T (Z the scatter of z onto the

@@ -108,7 +108,7 @@ def launch_cells(cell_valid: np.ndarray, n_robots: int, spread_alpha: float, see
 def final_estimate(
     lattice: Lattice, measurements, field: Field, quantiles, gp_class=LatticeGP
 ) -> tuple[np.ndarray, np.ndarray, float]:
-    """eq. 11: quantiles of the GP pooling every (rows, cols, y) measurement over X#.
+    """eq. 5: quantiles of the GP pooling every (rows, cols, y) measurement over X#.
 
     Returns (estimates (|Q|,), truth (|Q|,), RMSE).
     """

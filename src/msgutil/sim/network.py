@@ -1,4 +1,4 @@
-"""The lossy, distance-dependent broadcast network (eq. 5 and 9).
+"""The lossy, distance-dependent broadcast network (eq. 6 and 13).
 
 Distances, r and 1 / eta share one unit: metres, or cell widths with
 network.distance_unit: cells (the mission's Grid measures in it).
@@ -11,12 +11,12 @@ from scipy.special import expit
 
 
 def p_success(distance_m, eta: float, radius_m: float):
-    """eq. 5: 1 / (1 + exp(eta (d - r))), elementwise."""
+    """eq. 6: 1 / (1 + exp(eta (d - r))), elementwise."""
     return expit(-eta * (np.asarray(distance_m, dtype=float) - radius_m))
 
 
 def p_estimated(believed_distance_m: float, eta: float, radius_m: float) -> float:
-    """eq. 9: p_success of the believed distance within r, else the optimistic p_success(r)."""
+    """eq. 13: p_success of the believed distance within r, else the optimistic p_success(r)."""
     return float(p_success(min(believed_distance_m, radius_m), eta, radius_m))
 
 

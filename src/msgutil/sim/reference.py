@@ -8,7 +8,7 @@ msgutil.sim.planner, msgutil.sim.utility):
   its data at every ``extend`` and predicts every point of X# densely;
 - :func:`reference_quantile_se` uses ``scipy.stats.gaussian_kde`` (Scott);
 - :class:`ReferenceObjective` is eq. 2-3 on top of it, without caching;
-- the reference utilities (eq. 6-10) refit GP^j from the data M^j (plus the
+- the reference utilities (eq. 7-11) refit GP^j from the data M^j (plus the
   message) and, for Action, recompute j's greedy choice with the *full*
   objective f(X; mu(X), GP) of every candidate (not the variance shortcut);
 - :func:`run_reference_mission` runs ``msgutil.sim.mission.run_mission`` with all of
@@ -160,7 +160,7 @@ class ReferenceObjective:
         return np.array([self.variance_term(gp, rows, cols) for rows, cols in point_sets])
 
 
-# --- reference utilities (eq. 6-10), same signature as msgutil.sim.utility ----------------------
+# --- reference utilities (eq. 7-11), same signature as msgutil.sim.utility ----------------------
 
 
 def _objective(ctx: Context) -> ReferenceObjective:
@@ -216,7 +216,7 @@ def reference_greedy_moves(gp: DenseGP, cell, ctx: Context) -> set[tuple[int, in
 
 
 def reference_reward(ctx: Context, msg: Message, own_before, mate: Teammate) -> float:
-    """eq. 6: f(X; Y, GP^j) with GP^j refitted on M^j and on M^j + message; inf if M^j is empty."""
+    """eq. 7: f(X; Y, GP^j) with GP^j refitted on M^j and on M^j + message; inf if M^j is empty."""
     if len(mate.model.y) == 0:
         return math.inf
     before = _refit(mate.model)
@@ -225,7 +225,7 @@ def reference_reward(ctx: Context, msg: Message, own_before, mate: Teammate) -> 
 
 
 def reference_action(ctx: Context, msg: Message, own_before, mate: Teammate) -> float:
-    """eq. 7: inf if j's tied-best greedy moves from g^j differ with and without the message."""
+    """eq. 8: inf if j's tied-best greedy moves from g^j differ with and without the message."""
     if len(mate.model.y) == 0:
         return math.inf
     without = reference_greedy_moves(_refit(mate.model), mate.cell, ctx)
@@ -236,19 +236,19 @@ def reference_action(ctx: Context, msg: Message, own_before, mate: Teammate) -> 
 
 
 def reference_ego_reward(ctx: Context, msg: Message, own_before, mate: Teammate) -> float:
-    """eq. 8: f(X; Y, GP^i) with GP^i refitted on i's data before the message."""
+    """eq. 9: f(X; Y, GP^i) with GP^i refitted on i's data before the message."""
     before = _refit(own_before)
     after = _refit(own_before, msg.rows, msg.cols, msg.y)
     return _objective(ctx).value(before, after, msg.rows, msg.cols)
 
 
 def reference_always(ctx: Context, msg: Message, own_before, mate: Teammate) -> float:
-    """eq. 9."""
+    """eq. 10."""
     return math.inf
 
 
 def reference_never(ctx: Context, msg: Message, own_before, mate: Teammate) -> float:
-    """eq. 10."""
+    """eq. 11."""
     return 0.0
 
 

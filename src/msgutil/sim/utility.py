@@ -1,4 +1,4 @@
-"""Message utilities (eq. 6-10), the expected utility (eq. 8-9) and the decision.
+"""Message utilities (eq. 7-11), the expected utility (eq. 12, with p_est of eq. 13) and the decision.
 
 A utility takes the context of the sending robot i at one step and returns
 u^j for one teammate j. Config names map to implementations through
@@ -90,14 +90,14 @@ class Context:
 
 
 def reward(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
-    """eq. 6: the reward i believes j would get, f(X; Y, GP^j); inf if j holds no data."""
+    """eq. 7: the reward i believes j would get, f(X; Y, GP^j); inf if j holds no data."""
     if mate.model.n == 0:
         return math.inf
     return ctx.objective.value(mate.model, msg.added_to(mate.model), msg.rows, msg.cols)
 
 
 def action(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
-    """eq. 7: inf if j's greedy next move from g^j changes with the message, else the reward.
+    """eq. 8: inf if j's greedy next move from g^j changes with the message, else the reward.
 
     The greedy choice is compared as the set of tied-best moves, so no random
     tie-break enters the sender's prediction of j.
@@ -112,17 +112,17 @@ def action(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) ->
 
 
 def ego_reward(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
-    """eq. 8: the reward i itself got, f(X; Y, GP^i) with GP^i before the new data."""
+    """eq. 9: the reward i itself got, f(X; Y, GP^i) with GP^i before the new data."""
     return ctx.objective.value(own_before, msg.added_to(own_before), msg.rows, msg.cols)
 
 
 def always(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
-    """eq. 9: infinite utility, every message is sent."""
+    """eq. 10: infinite utility, every message is sent."""
     return math.inf
 
 
 def never(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
-    """eq. 10: zero utility, no message is sent."""
+    """eq. 11: zero utility, no message is sent."""
     return 0.0
 
 
@@ -164,7 +164,7 @@ def threshold_for(method: str, thresholds: dict) -> float:
 
 
 def expected_utility(utilities: np.ndarray, p_est: np.ndarray) -> float:
-    """eq. 8: U = sum_j p_est(j) u^j / (N - 1) over the N - 1 teammates; inf if any u^j is inf.
+    """eq. 12: U = sum_j p_est(j) u^j / (N - 1) over the N - 1 teammates; inf if any u^j is inf.
 
     A NaN u^j raises NumericalError: it would otherwise compare false and silently not send.
     """
