@@ -1,4 +1,4 @@
-"""The quantile standard-error objective of eq. 2-3.
+"""The quantile standard-error objective of eq. 2-3, on the robot's own quantile estimate (eq. 1).
 
 f(X; Y, GP) = d / |Q| + c * sum_{x in X} sigma^2(x), with
 d = sum_q |se_q(mu_before(X#)) - se_q(mu_after(X#))| and
