@@ -49,7 +49,7 @@ def test_docstrings_cite_headings_of_the_interpretations():
     """``docs/interpretations.md ("Heading", ...)`` in src/ names existing headings."""
     headings = {" ".join(h.split()) for h in _headings().values()}
     cited = {}
-    for path in sorted((ROOT / "src" / "msgutil").glob("*.py")):
+    for path in sorted((ROOT / "src" / "msgutil").rglob("*.py")):
         for group in re.findall(r'docs/interpretations\.md[,\s(]*((?:"[^"]+"[,\s]*)+)', path.read_text()):
             for name in re.findall(r'"([^"]+)"', group):
                 cited[" ".join(name.split())] = path.name
