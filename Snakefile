@@ -6,5 +6,6 @@
 
 include: "workflow/Snakefile"
 
+
 # An included file's default target does not carry over to the includer: name it here.
 workflow.default_target = "all"
