@@ -6,8 +6,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from msgutil import analysis, inference
 from msgutil.numerics import commit
+from msgutil.stats import analysis, inference
 
 SETS = ("quartiles", "median_extrema", "extrema")
 METHODS = ("action", "always", "ego_reward", "never", "reward")

@@ -1,12 +1,12 @@
-"""The lossy broadcast network: eq. 5 (p_success), eq. 9 (p_estimated), delivery draws."""
+"""The lossy broadcast network: eq. 6 (p_success), eq. 13 (p_estimated), delivery draws."""
 
 import math
 
 import numpy as np
 import pytest
 
-from msgutil.network import delivered, p_estimated, p_success
-from msgutil.streams import stream
+from msgutil.sim.network import delivered, p_estimated, p_success
+from msgutil.sim.streams import stream
 
 PARAMS = [(0.4, 15.0), (1.0, 10.0), (0.1, 30.0)]
 

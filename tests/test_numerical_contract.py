@@ -22,9 +22,14 @@ from types import SimpleNamespace
 import pandas as pd
 import pytest
 
-from msgutil import analysis, calibration, claims, config, experiment, inference, mission, numerics, pipeline, reporting
-from msgutil.gp import Hyper
+from msgutil import config, numerics
+from msgutil.experiment import calibration, cells as experiment
 from msgutil.numerics import commit
+from msgutil.sim import mission
+from msgutil.sim.gp import Hyper
+from msgutil.stages import calibration as calibration_stages, cells as cell_stages, data as data_stages
+from msgutil.stages import outputs
+from msgutil.stats import analysis, claims, inference
 
 ROOT = Path(__file__).resolve().parents[1]
 FIT_AND_THRESHOLD_RTOL = 1e-9
@@ -63,10 +68,10 @@ def _perturb(monkeypatch, sign: float) -> None:
 def run_replication(cfg: dict, out: Path) -> dict:
     """The default target's tables and statistics, stage by stage in-process: {file name: bytes}."""
     raster = out / "scene.tif"
-    pipeline.scene(cfg, raster)
-    pipeline.field(cfg, raster, out / "field.npz", out / "field.png")
-    pipeline.fit_gp(cfg, out / "field.npz", out / "gp.yaml")
-    pipeline.calibrate(cfg, out / "field.npz", out / "gp.yaml", out / "thresholds.yaml", out / "utilities.csv")
+    data_stages.scene(cfg, raster)
+    data_stages.field(cfg, raster, out / "field.npz", out / "field.png")
+    calibration_stages.fit_gp(cfg, out / "field.npz", out / "gp.yaml")
+    calibration_stages.calibrate(cfg, out / "field.npz", out / "gp.yaml", out / "thresholds.yaml", out / "utilities.csv")
     jsons, steps = [], []
     for batch in experiment.batches(cfg):
         batch_json = [out / "cells" / f"{cell.stem}.json" for cell in batch]
@@ -75,16 +80,16 @@ def run_replication(cfg: dict, out: Path) -> dict:
                                   batch_json, batch_steps)
         jsons += batch_json
         steps += batch_steps
-    pipeline.collect(jsons, steps, out / "cells.parquet", out / "steps.parquet")
-    reporting.table(out / "cells.parquet", out / "comms.csv", out / "comms.md", out / "comms.tex")
-    reporting.stats(out / "cells.parquet", out / "handshake_wilcoxon.json")
-    reporting.point_statistics(cfg, "default", out / "cells.parquet", out / "steps.parquet",
+    cell_stages.collect(jsons, steps, out / "cells.parquet", out / "steps.parquet")
+    outputs.table(out / "cells.parquet", out / "comms.csv", out / "comms.md", out / "comms.tex")
+    outputs.stats(out / "cells.parquet", out / "handshake_wilcoxon.json")
+    outputs.point_statistics(cfg, "default", out / "cells.parquet", out / "steps.parquet",
                                ROOT / "paper" / "reported.yaml", out / "claims.csv", out / "comms_ci.csv",
                                out / "comms_ci.md", out / "handshake_seeds.json")
     inputs = SimpleNamespace(cells=out / "cells.parquet", gp=out / "gp.yaml", thresholds=out / "thresholds.yaml",
                              reported=ROOT / "paper" / "reported.yaml", stats=out / "handshake_wilcoxon.json",
                              table_ci=out / "comms_ci.csv")
-    reporting.replication_report(cfg, inputs, "scene.tif", out / "replication.md")
+    outputs.replication_report(cfg, inputs, "scene.tif", out / "replication.md")
     return {name: (out / name).read_bytes() for name in [*COMMITTED, "replication.md"]}
 
 

@@ -6,8 +6,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from msgutil import analysis, inference
 from msgutil.numerics import TIE_RTOL, commit, commit_columns, paired_difference, snap
+from msgutil.stats import analysis, inference
 
 
 def test_snap_rounds_to_six_significant_digits_and_absorbs_last_bit_noise():

@@ -1,4 +1,5 @@
 # Table I, the handshake statistics and the claims from the collected cells.
+# Stages: table, stats, point_statistics (msgutil.stages.outputs; msgutil.stats).
 
 
 rule table:
@@ -45,7 +46,7 @@ rule stats:
 
 rule point_statistics:
     input:
-        reported="paper/reported.yaml",
+        reported=REPORTED,
         cells="{root}/collected/cells.parquet",
         steps="{root}/collected/steps.parquet",
     output:

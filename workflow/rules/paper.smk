@@ -1,9 +1,10 @@
 # The replication report: the paper's reported numbers next to the regenerated ones.
+# Stages: replication_report (msgutil.stages.outputs; msgutil.reports.replication).
 
 
 rule replication_report:
     input:
-        reported="paper/reported.yaml",
+        reported=REPORTED,
         table="{root}/tables/comms.csv",
         table_ci="{root}/tables/comms_ci.csv",
         stats="{root}/stats/handshake_wilcoxon.json",

@@ -1,6 +1,8 @@
 # The study: every point of study.points run as a whole replication under
 # study.dir/<point>/ (the rules above, with {root} the point's directory), the
 # paper-matched environment, and the claims of all points side by side.
+# Stages: match_environment (msgutil.stages.cells), study_summary (msgutil.stages.outputs;
+# msgutil.reports.study, msgutil.reports.plots).
 
 
 rule match_environment:
@@ -24,7 +26,7 @@ rule match_environment:
 
 rule study_summary:
     input:
-        reported="paper/reported.yaml",
+        reported=REPORTED,
         claims=[f"{root}/stats/claims.csv" for root in STUDY_ROOTS],
         tables_ci=[f"{root}/tables/comms_ci.csv" for root in STUDY_ROOTS],
         match=[MATCH_CHOICE] if CANDIDATE_ROOTS else [],

@@ -1,0 +1,164 @@
+"""The experiment: every method x quantile set x seed cell, with and without handshake.
+
+Also the file formats that connect the pipeline's stages: calibrated GP
+hyperparameters and thresholds (YAML) and one JSON summary plus one CSV step
+log per cell (``msgutil.stats.analysis.collect`` gathers them into tables).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from msgutil.data.field import Field
+from msgutil.files import atomic_path, write_text
+from msgutil.sim.gp import Hyper, NumericalError
+from msgutil.sim.mission import MissionResult, MissionSpec, run_mission
+from msgutil.sim.utility import THRESHOLD_METHODS, THRESHOLD_NAMES, threshold_for
+
+CELL_KEYS = ["method", "quantile_set", "seed", "handshake"]
+HANDSHAKE_DIR = {False: "no_handshake", True: "handshake"}
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One simulated configuration."""
+
+    method: str
+    quantile_set: str
+    seed: int
+    handshake: bool
+
+    @property
+    def stem(self) -> str:
+        """Relative path stem, e.g. extrema/action/no_handshake/seed0."""
+        return f"{self.quantile_set}/{self.method}/{HANDSHAKE_DIR[self.handshake]}/seed{self.seed}"
+
+
+def cells(config: dict) -> list[Cell]:
+    """Every cell of the experiment in a fixed order; Never has no handshake twin."""
+    exp = config["experiment"]
+    out = []
+    for quantile_set in exp["quantile_sets"]:
+        for method in exp["methods"]:
+            for handshake in exp["handshake"]:
+                if method == "never" and handshake:
+                    continue
+                out.extend(Cell(method, quantile_set, seed, handshake) for seed in exp["seeds"])
+    return out
+
+
+def batches(config: dict) -> list[list[Cell]]:
+    """The cells of ``cells(config)`` in jobs of at most compute.cells_per_batch cells.
+
+    Cell i goes to batch i mod n (n the number of batches), so every batch mixes
+    methods and the batches cost about the same.
+    """
+    every = cells(config)
+    n = -(-len(every) // config["compute"]["cells_per_batch"])
+    return [every[b::n] for b in range(n)]
+
+
+def cell_from_stem(stem: str) -> Cell:
+    """The inverse of ``Cell.stem``: 'extrema/action/no_handshake/seed0' -> Cell."""
+    quantile_set, method, handshake, seed = stem.split("/")
+    if handshake not in HANDSHAKE_DIR.values() or not seed.startswith("seed"):
+        raise ValueError(f"not a cell stem: {stem!r}")
+    return Cell(method, quantile_set, int(seed.removeprefix("seed")), handshake == HANDSHAKE_DIR[True])
+
+
+def hyper_from_config(config: dict) -> Hyper:
+    """The fixed GP hyperparameters of config (gp.source: fixed, or the fit's initial guess)."""
+    gp = config["gp"]
+    return Hyper(gp["length_scale_m"], gp["signal_var"], gp["mean"], config["sensor"]["noise_sd"] ** 2)
+
+
+def read_hyper(path) -> Hyper:
+    """Hyper from a gp.yaml written by ``write_yaml`` (keys of Hyper plus provenance)."""
+    data = read_yaml(path)
+    return Hyper(data["length_scale_m"], data["signal_var"], data["mean"], data["noise_var"])
+
+
+def read_thresholds(path, quantile_set: str | None = None) -> dict:
+    """{'reward': T_rw, 'ego_reward': T_ego} from a thresholds.yaml, plus 'action' when
+    every method was calibrated on its own runs: the quantile set's own thresholds when
+    they were calibrated per set, else the pooled ones."""
+    data = read_yaml(path)
+    source = data.get("by_quantile_set", {}).get(quantile_set, data)
+    out = {name: source[name] for name in THRESHOLD_NAMES}
+    return out | {name: source[name] for name in THRESHOLD_METHODS if name in source}
+
+
+def run_mission_for(config: dict, field: Field, hyper: Hyper, threshold: float, cell: Cell) -> MissionResult:
+    """Simulate one cell with the given hyperparameters and message threshold T."""
+    quantiles = config["experiment"]["quantile_sets"][cell.quantile_set]
+    spec = MissionSpec.from_config(config)
+    try:
+        result = run_mission(field, hyper, spec, cell.method, quantiles, cell.seed, cell.handshake, threshold)
+    except NumericalError as err:
+        raise NumericalError(f"cell {cell.stem}: {err}") from None
+    result.summary["quantile_set"] = cell.quantile_set
+    return result
+
+
+def run_cell(config: dict, field: Field, hyper: Hyper, thresholds: dict, cell: Cell) -> MissionResult:
+    """Simulate one cell with the calibrated thresholds {'reward', 'ego_reward'}."""
+    return run_mission_for(config, field, hyper, threshold_for(cell.method, thresholds), cell)
+
+
+def simulate_batch(config: dict, field_npz, gp_yaml, thresholds_yaml, batch: list[Cell], out_jsons, out_steps) -> None:
+    """The pipeline's simulate stage: run a batch of cells from the calibration files and write each."""
+    fld, hyper = Field.load(field_npz), read_hyper(gp_yaml)
+    thresholds = {q: read_thresholds(thresholds_yaml, q) for q in {cell.quantile_set for cell in batch}}
+    for cell, out_json, out_csv in zip(batch, out_jsons, out_steps, strict=True):
+        write_cell(run_cell(config, fld, hyper, thresholds[cell.quantile_set], cell), out_json, out_csv)
+
+
+def write_cell(result: MissionResult, json_path, steps_path) -> None:
+    """The summary as JSON and the step log as CSV (both byte-stable)."""
+    with atomic_path(steps_path) as tmp, open(tmp, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(result.steps[0]), lineterminator="\n")
+        writer.writeheader()
+        writer.writerows({k: _csv_value(v) for k, v in step.items()} for step in result.steps)
+    write_json(result.summary, json_path)
+
+
+def _csv_value(value):
+    """Floats in shortest round-trip form (repr), everything else as str() would."""
+    if isinstance(value, (float, np.floating)):
+        return repr(float(value))
+    return value.item() if isinstance(value, np.generic) else value
+
+
+def _plain(obj):
+    """JSON/YAML-ready copy: numpy scalars and arrays become Python numbers and lists."""
+    if isinstance(obj, dict):
+        return {str(k): _plain(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple, np.ndarray)):
+        return [_plain(v) for v in obj]
+    if isinstance(obj, np.generic):
+        return obj.item()
+    return obj
+
+
+def write_json(obj, path) -> None:
+    """Sorted-key, indented JSON (floats in shortest round-trip form)."""
+    write_text(path, json.dumps(_plain(obj), indent=1, sort_keys=True, allow_nan=True) + "\n")
+
+
+def read_json(path) -> dict:
+    return json.loads(Path(path).read_text())
+
+
+def write_yaml(obj, path) -> None:
+    """Sorted-key YAML."""
+    write_text(path, yaml.safe_dump(_plain(obj), sort_keys=True))
+
+
+def read_yaml(path) -> dict:
+    return yaml.safe_load(Path(path).read_text())

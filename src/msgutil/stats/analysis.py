@@ -1,0 +1,418 @@
+"""Aggregate simulated cells into the paper's Table I, the handshake test and time series.
+
+Inputs are the simulator's frames:
+
+- ``cells``: one row per simulated cell with columns ``method, quantile_set, seed,
+  handshake, threshold, attempted, successful, rmse``.
+- ``steps``: one row per (cell, global planning step) with the cell keys
+  ``method, quantile_set, seed, handshake`` plus ``step, robot, row, col, utility,
+  sent, attempted, successful``.
+
+Percent changes compare a method's cell with Always's cell of the same
+(quantile_set, seed), both without handshake (docs/interpretations.md, "Table I"). A change
+against an Always value of 0 is undefined (NaN) and every median skips NaN, so
+such pairs are excluded from the medians.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pandas as pd
+
+from msgutil.experiment.cells import CELL_KEYS, read_json
+from msgutil.files import atomic_path, write_text
+from msgutil.numerics import commit, paired_difference
+from msgutil.sim.mission import check_counts
+from msgutil.sim.utility import UTILITIES
+
+METHODS = tuple(UTILITIES)  # registry order: action, always, ego_reward, never, reward
+DISPLAY_NAMES = {
+    "action": "Action",
+    "always": "Always",
+    "ego_reward": "Ego-reward",
+    "never": "Never",
+    "reward": "Reward",
+}
+PAIR_KEYS = ["quantile_set", "seed"]
+TABLE_COLUMNS = [
+    "attempted_mean",
+    "attempted_sd",
+    "attempted_median_decrease_pct",
+    "successful_mean",
+    "successful_sd",
+    "successful_median_decrease_pct",
+    "rmse_median_increase_pct",
+]
+ZERO_METHODS = ("wilcox", "zsplit")
+HEADLINE_ZERO_METHOD = "wilcox"
+# Units (msgutil.numerics.UNITS) of the handshake statistics' JSON keys; other keys are RMSE differences.
+HANDSHAKE_UNITS = {"T": "count", "r_plus": "count", "r_minus": "count", "p": "p", "wilcoxon_p": "p", "sign_flip_p": "p"}
+
+
+def method_order(methods) -> list[str]:
+    """The given method names in the paper's order (unknown names last, sorted)."""
+    present = set(methods)
+    known = [m for m in METHODS if m in present]
+    return known + sorted(present - set(METHODS))
+
+
+def _sort_by_method(frame: pd.DataFrame, then: list[str]) -> pd.DataFrame:
+    """``frame`` sorted by method (paper order) and then by the ``then`` columns."""
+    rank = {m: i for i, m in enumerate(method_order(frame["method"]))}
+    keyed = frame.assign(_rank=frame["method"].map(rank))
+    return keyed.sort_values(["_rank", *then], kind="stable").drop(columns="_rank").reset_index(drop=True)
+
+
+def no_handshake(cells: pd.DataFrame) -> pd.DataFrame:
+    """The rows of ``cells`` (or steps) run without the oracle handshake."""
+    return cells[~cells["handshake"].astype(bool)]
+
+
+def percent_change_vs_always(
+    cells: pd.DataFrame, column: str, decrease: bool = False
+) -> pd.DataFrame:
+    """Per-pair percent change of ``column`` against Always, no-handshake cells only.
+
+    Returns one row per (method != always, quantile_set, seed) that has an Always
+    twin, sorted by method order, set, seed; columns ``method, quantile_set, seed,
+    value, always, pct_change`` with ``pct_change = 100 * (value - always) / always``,
+    or ``100 * (always - value) / always`` when ``decrease`` is true.
+    ``pct_change`` is NaN where ``always == 0`` (undefined; medians skip it) and exactly 0
+    where the two are tied (``numerics.paired_difference``).
+    """
+    base = no_handshake(cells)
+    always = base.loc[base["method"] == "always", PAIR_KEYS + [column]]
+    always = always.rename(columns={column: "always"})
+    others = base.loc[base["method"] != "always", ["method"] + PAIR_KEYS + [column]]
+    pairs = others.rename(columns={column: "value"}).merge(always, on=PAIR_KEYS, how="inner")
+    value = pairs["value"].to_numpy(dtype=float)
+    ref = pairs["always"].to_numpy(dtype=float)
+    change = paired_difference(ref, value) if decrease else paired_difference(value, ref)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        pct = np.where(ref == 0, np.nan, 100.0 * change / ref)
+    pairs["pct_change"] = pct
+    return _sort_by_method(pairs, PAIR_KEYS)
+
+
+def table_one(cells: pd.DataFrame) -> pd.DataFrame:
+    """The paper's Table I from the no-handshake cells.
+
+    Index ``method`` (display names, paper order, only methods present); columns
+    ``TABLE_COLUMNS``. Mean and sample sd (ddof=1) are over all (set, seed) cells
+    of a method; each ``*_median_*_pct`` is the median over (set, seed) pairs of the
+    per-pair percent change against Always (NaN changes skipped). Always's change
+    columns are NaN (the paper prints "--").
+    """
+    base = no_handshake(cells)
+    order = method_order(base["method"])
+    stats = base.groupby("method")[["attempted", "successful"]].agg(["mean", "std"])
+    table = pd.DataFrame(index=pd.Index(order, name="method"), columns=TABLE_COLUMNS, dtype=float)
+    for col in ("attempted", "successful"):
+        table[f"{col}_mean"] = stats[(col, "mean")].astype(float)
+        table[f"{col}_sd"] = stats[(col, "std")].astype(float)
+    changes = {
+        "attempted_median_decrease_pct": ("attempted", True),
+        "successful_median_decrease_pct": ("successful", True),
+        "rmse_median_increase_pct": ("rmse", False),
+    }
+    for name, (col, decrease) in changes.items():
+        medians = percent_change_vs_always(base, col, decrease).groupby("method")["pct_change"].median()
+        table[name] = medians.reindex(order).astype(float)
+    table.index = pd.Index([DISPLAY_NAMES.get(m, m) for m in order], name="method")
+    return table
+
+
+def _paper_number(x: float) -> str:
+    """A number as the paper prints it: rounded to 2 decimals, shortest repr."""
+    return str(round(float(x), 2) + 0.0)
+
+
+def format_table_cells(table: pd.DataFrame, percent: str = "%") -> pd.DataFrame:
+    """Table I as display strings in the paper's five columns; NaN shows as ``--``.
+
+    ``percent`` is the percent sign to append (``"\\%"`` for LaTeX).
+    """
+
+    def number(x):
+        return "--" if pd.isna(x) else _paper_number(x)
+
+    def pair(mean, sd):
+        return "--" if pd.isna(mean) else f"({number(mean)}, {number(sd)})"
+
+    def pct(x):
+        return "--" if pd.isna(x) else f"{_paper_number(x)}{percent}"
+
+    out = pd.DataFrame(index=table.index)
+    out["Attempted (μ, σ)"] = [pair(m, s) for m, s in zip(table["attempted_mean"], table["attempted_sd"])]
+    out["Median Decrease (attempted)"] = table["attempted_median_decrease_pct"].map(pct)
+    out["Successful (μ, σ)"] = [pair(m, s) for m, s in zip(table["successful_mean"], table["successful_sd"])]
+    out["Median Decrease (successful)"] = table["successful_median_decrease_pct"].map(pct)
+    out["Median RMSE Increase"] = table["rmse_median_increase_pct"].map(pct)
+    return out
+
+
+def table_markdown(table: pd.DataFrame) -> str:
+    """Table I as a Markdown table (paper formatting), ending in a newline."""
+    cells = format_table_cells(table)
+    header = ["Method", *cells.columns]
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join([":---"] + ["---:"] * len(cells.columns)) + "|"]
+    for method, row in cells.iterrows():
+        lines.append("| " + " | ".join([str(method), *row]) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def table_latex(table: pd.DataFrame) -> str:
+    """Table I as a LaTeX ``tabular`` with the paper's layout (``c||cc|cc|c``)."""
+    cells = format_table_cells(table, percent="\\%")
+    lines = [
+        "\\begin{tabular}{c||cc|cc|c}",
+        "  \\textit{Method} & \\textit{Attempted} & \\textit{Median} & \\textit{Successful}"
+        " & \\textit{Median} & \\textit{Median} \\\\",
+        "   & \\textit{($\\mu, \\sigma$)} & \\textit{Decrease} & \\textit{($\\mu, \\sigma$)}"
+        " & \\textit{Decrease} & \\textit{RMSE Increase} \\\\",
+        "  \\hline",
+    ]
+    for method, row in cells.iterrows():
+        lines.append("  " + " & ".join([str(method), *row]) + " \\\\")
+    lines.append("\\end{tabular}")
+    return "\n".join(lines) + "\n"
+
+
+def write_table(table: pd.DataFrame, csv_path, md_path, tex_path) -> None:
+    """Write Table I as CSV (4 decimals, the committed unit ``table_one``; empty for NaN),
+    Markdown and LaTeX."""
+    with atomic_path(csv_path) as tmp:
+        committed = table.apply(lambda column: commit(column.to_numpy(), "table_one"))
+        committed.to_csv(tmp, float_format="%.4f", na_rep="", lineterminator="\n")
+    write_text(md_path, table_markdown(table))
+    write_text(tex_path, table_latex(table))
+
+
+def _rank_sums(d: np.ndarray, zero_method: str) -> tuple[float, float]:
+    """Wilcoxon rank sums (R+, R-) of differences ``d`` (1D).
+
+    ``wilcox`` drops zeros before ranking; ``zsplit`` ranks them and splits their
+    ranks equally between R+ and R-. Ties share the average rank.
+    """
+    if zero_method == "wilcox":
+        d = d[d != 0]
+    import scipy.stats  # noqa: PLC0415 - 1.5 s to import; collect and match_environment never need it
+
+    ranks = scipy.stats.rankdata(np.abs(d))
+    zero_half = ranks[d == 0].sum() / 2
+    return float(ranks[d > 0].sum() + zero_half), float(ranks[d < 0].sum() + zero_half)
+
+
+def _direction(median_difference: float) -> str:
+    if median_difference < 0:
+        return "handshake lower"
+    if median_difference > 0:
+        return "handshake higher"
+    return "no difference"
+
+
+def handshake_pairs(cells: pd.DataFrame) -> pd.DataFrame:
+    """Paired RMSE with and without handshake for every (method != never, set, seed).
+
+    Columns ``method, quantile_set, seed, rmse_handshake, rmse_no_handshake,
+    difference`` (handshake minus no handshake, ties exactly 0: ``numerics.paired_difference``),
+    sorted by method order, set, seed.
+    """
+    keys = ["method", *PAIR_KEYS]
+    arms = cells.loc[cells["method"] != "never", keys + ["handshake", "rmse"]]
+    hs = arms[arms["handshake"].astype(bool)].drop(columns="handshake")
+    no = arms[~arms["handshake"].astype(bool)].drop(columns="handshake")
+    pairs = hs.rename(columns={"rmse": "rmse_handshake"}).merge(
+        no.rename(columns={"rmse": "rmse_no_handshake"}), on=keys, how="inner"
+    )
+    pairs["difference"] = paired_difference(pairs["rmse_handshake"], pairs["rmse_no_handshake"])
+    return _sort_by_method(pairs, PAIR_KEYS)
+
+
+def handshake_wilcoxon(cells: pd.DataFrame) -> dict:
+    """One-sided Wilcoxon signed-rank test, H1: RMSE with handshake is lower.
+
+    ``scipy.stats.wilcoxon(d, alternative="less")`` of the differences d = x - y (x = RMSE
+    with handshake, y = without) of ``handshake_pairs``, ties exactly 0. Its statistic ``T`` is R+ (the rank sum
+    of positive hs - no_hs differences), so a small ``T`` favours the handshake.
+    Returns a JSON-ready dict; its ``note`` field explains the headline zero
+    handling and where ``direction`` comes from.
+    """
+    import scipy.stats  # noqa: PLC0415 - see _rank_sums
+
+    pairs = handshake_pairs(cells)
+    d = pairs["difference"].to_numpy(dtype=float)
+    nonzero = d[d != 0]
+    median_nonzero = float(np.median(nonzero)) if len(nonzero) else math.nan  # JSON null: no such pair
+    out = {
+        "n_pairs": len(d),
+        "n_zero_differences": int(np.sum(d == 0)),
+        "alternative": "less (x = rmse with handshake, y = rmse without)",
+        "headline": HEADLINE_ZERO_METHOD,
+        "note": (
+            "Headline uses scipy's default zero_method='wilcox', which drops zero "
+            "differences: they are exact ties from Always, which ignores beliefs, so "
+            "the handshake cannot change it and those pairs carry no evidence either way. "
+            "zsplit is reported as a sensitivity check. direction comes from the median "
+            "of the non-zero differences (the ones the headline test ranks): with many "
+            "exact ties the median over all pairs is often exactly 0."
+        ),
+        "median_difference": float(np.median(d)) if len(d) else math.nan,
+        "median_nonzero_difference": median_nonzero,
+        "direction": _direction(median_nonzero),
+        "median_difference_by_method": {
+            m: float(g.median()) for m, g in pairs.groupby("method")["difference"]
+        },
+    }
+    for zero_method in ZERO_METHODS:
+        result = scipy.stats.wilcoxon(d, zero_method=zero_method, alternative="less")
+        r_plus, r_minus = _rank_sums(d, zero_method)
+        out[zero_method] = {
+            "T": float(result.statistic),
+            "r_plus": r_plus,
+            "r_minus": r_minus,
+            "p": float(result.pvalue),
+        }
+    out["significant_at_0.05"] = bool(out[HEADLINE_ZERO_METHOD]["p"] <= 0.05)
+    return out
+
+
+def _json_ready(obj, units: dict, unit: str):
+    """Plain Python types, each float at the committed resolution (``numerics.commit``) of
+    its key's unit in ``units`` (a key not listed inherits ``unit``, its parent's); NaN -> None."""
+    if isinstance(obj, dict):
+        return {str(k): _json_ready(v, units, units.get(str(k), unit)) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_json_ready(v, units, unit) for v in obj]
+    if isinstance(obj, (bool, np.bool_)):
+        return bool(obj)
+    if isinstance(obj, (int, np.integer)):
+        return int(obj)
+    if isinstance(obj, (float, np.floating)):
+        x = float(obj)
+        return None if not math.isfinite(x) else commit(x, unit)
+    return obj
+
+
+def format_number(value, spec: str = "g") -> str:
+    """``format(value, spec)``, or "n/a" for an undefined statistic (None or NaN, JSON null)."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "n/a"
+    return format(value, spec)
+
+
+def write_rounded_json(obj, path, units: dict = HANDSHAKE_UNITS, unit: str = "rmse") -> None:
+    """Write ``obj`` as byte-stable JSON: sorted keys, floats at their unit's committed
+    resolution (see ``_json_ready``; default: the handshake statistics'), NaN/inf as null."""
+    text = json.dumps(_json_ready(obj, units, unit), sort_keys=True, indent=2, allow_nan=False)
+    write_text(path, text + "\n")
+
+
+def always_successful_mean(cells: pd.DataFrame) -> float:
+    """Mean successful transmissions of Always over its no-handshake cells (Table I's row)."""
+    always = no_handshake(cells)
+    always = always[always["method"] == "always"]
+    if always.empty:
+        raise ValueError("no Always cells without handshake")
+    return float(always["successful"].mean())
+
+
+def step_series(steps: pd.DataFrame) -> pd.DataFrame:
+    """Mean per-step transmissions over the no-handshake cells.
+
+    Returns one row per (method, step), sorted by method order then step; columns
+    ``method, step, attempted, successful, cumulative_attempted`` (means over cells;
+    the cumulative sum is taken per cell before averaging).
+    """
+    base = no_handshake(steps).sort_values([*CELL_KEYS, "step"])
+    base = base.assign(cumulative_attempted=base.groupby(CELL_KEYS)["attempted"].cumsum())
+    series = (
+        base.groupby(["method", "step"])[["attempted", "successful", "cumulative_attempted"]]
+        .mean()
+        .astype(float)
+        .reset_index()
+    )
+    return _sort_by_method(series, ["step"])
+
+
+class CellFileError(ValueError):
+    """A cell file read back by ``collect`` is unreadable or inconsistent; the message names it."""
+
+
+# Summary keys ``collect`` uses and their JSON types (float also accepts an integer).
+CELL_SCHEMA = {
+    "method": str,
+    "quantile_set": str,
+    "seed": int,
+    "handshake": bool,
+    "threshold": float,
+    "attempted": int,
+    "successful": int,
+    "rmse": float,
+    "n_robots": int,
+    "budget": int,
+}
+STEP_COLUMNS = ["step", "robot", "row", "col", "utility", "sent", "attempted", "successful", "reached"]
+
+
+def _type_ok(value, kind) -> bool:
+    if isinstance(value, bool):
+        return kind is bool
+    return isinstance(value, (int, float) if kind is float else kind)
+
+
+def read_cell(json_path, steps_path) -> tuple[dict, pd.DataFrame]:
+    """(summary, steps frame) of one cell, validated; raises CellFileError naming the bad file.
+
+    Checks the summary's keys and types, a finite non-negative RMSE, the message counts
+    (``mission.check_counts``), and that the step log has N * B rows whose attempted and
+    successful sums equal the summary's (a hand-edited or truncated file fails).
+    """
+    try:
+        summary = read_json(json_path)
+    except (OSError, ValueError) as err:
+        raise CellFileError(f"{json_path}: not a readable cell summary ({err})") from None
+    if not isinstance(summary, dict):
+        raise CellFileError(f"{json_path}: a cell summary must be a JSON object")
+    for key, kind in CELL_SCHEMA.items():
+        if not _type_ok(summary.get(key), kind):
+            raise CellFileError(f"{json_path}: key {key!r} is {summary.get(key)!r}, expected a {kind.__name__}")
+    if not (math.isfinite(summary["rmse"]) and summary["rmse"] >= 0):
+        raise CellFileError(f"{json_path}: rmse {summary['rmse']!r} is not a finite non-negative number")
+    try:
+        check_counts(summary, summary["method"])
+    except RuntimeError as err:
+        raise CellFileError(f"{json_path}: {err}") from None
+    try:
+        frame = pd.read_csv(steps_path, keep_default_na=False, na_values=["", "nan", "NaN"], dtype={"reached": str})
+    except (OSError, ValueError) as err:
+        raise CellFileError(f"{steps_path}: not a readable step log ({' '.join(str(err).split())})") from None
+    missing = [c for c in STEP_COLUMNS if c not in frame.columns]
+    n_steps = summary["n_robots"] * summary["budget"]
+    if missing or len(frame) != n_steps:
+        raise CellFileError(
+            f"{steps_path}: expected {n_steps} steps with columns {', '.join(STEP_COLUMNS)}; "
+            f"found {len(frame)} rows" + (f", missing {', '.join(missing)}" if missing else "")
+        )
+    for key in ("attempted", "successful"):
+        total = pd.to_numeric(frame[key], errors="coerce").sum()
+        if total != summary[key]:
+            raise CellFileError(f"{steps_path}: its {key} steps sum to {total}, but {json_path} says {summary[key]}")
+    return summary, frame
+
+
+def collect(json_paths, steps_paths) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(cells, steps): one row per cell and one row per (cell, step), in the given order.
+
+    Every cell is validated first (``read_cell``); a bad file raises CellFileError.
+    """
+    if len(json_paths) != len(steps_paths):
+        raise ValueError(f"{len(json_paths)} cell summaries but {len(steps_paths)} step logs")
+    cells = [read_cell(j, s) for j, s in zip(json_paths, steps_paths)]
+    summaries = [summary for summary, _ in cells]
+    cells_df = pd.DataFrame({key: [s[key] for s in summaries] for key in [*CELL_KEYS, "threshold", "attempted", "successful", "rmse"]})
+    frames = [frame.assign(**{key: summary[key] for key in CELL_KEYS})[CELL_KEYS + list(frame.columns)] for summary, frame in cells]
+    return cells_df, pd.concat(frames, ignore_index=True)

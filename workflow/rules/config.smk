@@ -1,0 +1,104 @@
+# Configuration and roots: validation, the output roots and the config keys each rule
+# reads (RULE_KEYS, params_for). Names are in names.smk, paths and cells in paths.smk.
+# Stages: none (configuration, read by every rule file).
+#
+# All rules write under an output root: the default replication's output.dir
+# (`results`) or a study point's directory (`results/study/<point>`). The wildcard
+# {root} names it, ROOTS maps it to that root's validated configuration, and each
+# rule receives the config values it uses through params (so changing a value
+# reruns exactly the rules that read it).
+import os
+import re
+
+from snakemake.exceptions import WorkflowError
+
+from msgutil.config import (
+    ConfigError,
+    MATCHED,
+    frontier_roots,
+    match_candidates,
+    match_grid,
+    study_points,
+    subset,
+    validate,
+)
+
+try:
+    _validated = validate(config)
+    POINTS = study_points(_validated)
+    CANDIDATES = match_candidates(_validated)
+    FRONTIERS = frontier_roots(_validated, POINTS)
+except ConfigError as err:
+    raise WorkflowError(f"invalid configuration: {err}")
+config.clear()
+config.update(_validated)
+
+# One BLAS thread per job: two jobs with two threads each on two cores are
+# many times slower than one thread per job (README, "Performance").
+BLAS_THREADS = config["compute"]["blas_threads"]
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_var] = str(BLAS_THREADS)
+
+ENV = "../envs/msgutil.yaml"
+
+# Files the workflow ships (paper/reported.yaml, the Jasper Ridge scene in data/) are read
+# from the workflow's own repository, so that it also runs as a Snakemake module from
+# another directory. A relative path that exists from the working directory is used as
+# given, so a run from the repository root reads the same paths as before, and a user's
+# own raster stays relative to the user's directory (config/README.md, "Paths").
+WORKFLOW_ROOT = os.path.dirname(os.path.dirname(workflow.current_basedir))
+SHIPPED_DIRS = ("data", "paper")
+
+
+def shipped(path):
+    """``path``, or for a relative path under data/ or paper/ that does not exist from the
+    working directory, the workflow's own copy (relative to the working directory)."""
+    if (
+        os.path.isabs(path)
+        or os.path.exists(path)
+        or path.split("/")[0] not in SHIPPED_DIRS
+    ):
+        return path
+    own = os.path.join(WORKFLOW_ROOT, path)
+    return os.path.relpath(own) if os.path.exists(own) else path
+
+
+REPORTED = shipped("paper/reported.yaml")
+RESULTS = config["output"]["dir"]
+STUDY_DIR = config["study"]["dir"]
+ROOTS = {RESULTS: config}
+ROOTS |= {cfg["output"]["dir"]: cfg for cfg in POINTS.values()}
+ROOTS |= {cfg["output"]["dir"]: cfg for cfg in CANDIDATES.values()}
+ROOTS |= {root: cfg for root, (_, _, cfg) in FRONTIERS.items()}
+STUDY_ROOTS = [cfg["output"]["dir"] for cfg in POINTS.values()]
+CANDIDATE_ROOTS = {name: cfg["output"]["dir"] for name, cfg in CANDIDATES.items()}
+MATCHED_ROOT = f"{STUDY_DIR}/{MATCHED}"
+MATCH_CHOICE = f"{STUDY_DIR}/match/choice.yaml"
+
+# {root} matches exactly the known roots (longest first, so "results/study/x" is
+# never read as root "results" plus a path).
+ROOT_PATTERN = "|".join(re.escape(r) for r in sorted(ROOTS, key=len, reverse=True))
+
+# The config keys each rule reads (dotted paths); see msgutil.config.subset.
+RULE_KEYS = {
+    "scene": ["scene"],
+    "field": ["field", "mission.n_robots"],
+    "fit_gp": ["gp", "sensor", "experiment.calibration_seeds"],
+    "calibrate": [
+        "mission",
+        "network",
+        "sensor",
+        "thresholds",
+        "experiment.quantile_sets",
+        "experiment.calibration_seeds",
+    ],
+    "simulate": ["mission", "network", "sensor"],
+    "point_statistics": ["statistics", "mission.n_robots", "mission.budget"],
+    "frontier_table": ["statistics"],
+    "replication_report": ["mission.n_robots", "mission.budget"],
+}
+
+
+def params_for(rule_name):
+    """A params function: the keys RULE_KEYS[rule_name] of the job's root configuration."""
+    return lambda wildcards: subset(ROOTS[wildcards.root], RULE_KEYS[rule_name])
