@@ -70,6 +70,9 @@ experiment:
   seeds: [0, 1, 2, 3, 4]
   calibration_seeds: [1000, 1001, 1002]
   handshake: [false, true]
+  controls: [distance, random]    # not in the paper: no handshake, not in Table I (docs/interpretations.md, Controls)
+  random_probabilities: [0.25, 0.5, 0.75]   # methods random_p25, random_p50, random_p75
+  custom_methods: {}              # users' methods {short name: module:attribute} (docs/extending.md)
   example_paths:
     quantile_set: extrema
     seed: 0
@@ -90,6 +93,7 @@ frontier:                   # `snakemake --cores 2 frontier`: thresholds swept a
   percentiles: [0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 95]   # 0 means T = 0 (send all)
   methods: [action, ego_reward, reward]
   points: [default, jasper_reservoir]
+  random_probabilities: [1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05]   # p runs in root p<100 (1 - p)>
 
 study:                      # `snakemake --cores 2 study`: each point is a whole replication
   dir: results/study

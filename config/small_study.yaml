@@ -24,4 +24,5 @@ study:
     radius_cells: null
 frontier:
   percentiles: [0, 50, 95]
+  random_probabilities: [1.0, 0.5, 0.05]   # the random control in the same three roots
   points: [default]

@@ -258,7 +258,7 @@ def test_calibrate_stage_writes_per_method_own_run_thresholds(tmp_path, per_set)
         {
             "mission": {"n_robots": 3, "budget": 3},
             "thresholds": {"runs": "own", "statistic": "per_teammate", "per_quantile_set": per_set},
-            "experiment": {"calibration_seeds": [7], "seeds": [0]},
+            "experiment": {"calibration_seeds": [7], "seeds": [0], "controls": []},
         }
     )
     config["experiment"]["quantile_sets"] = {"high": SETS["high"]}

@@ -208,7 +208,9 @@ def test_tiny_study_frontier_end_points(tiny_study):
     table = pd.read_csv(tiny_study / STUDY_OUT / "default/tables/frontier.csv")
     always = table.loc[table["method"] == "always", "attempted_mean"].item()
     swept = table[table["percentile"].notna()]
-    assert set(swept["method"]) == {"action", "ego_reward", "reward"}
+    assert set(swept["method"]) == {"action", "ego_reward", "reward", "distance", "random"}
+    random = swept[swept["method"] == "random"].sort_values("percentile")
+    assert random["threshold"].tolist() == [0.0, 0.5, 0.95]  # p = 1, 0.5, 0.05 in roots p0, p50, p95
     for method, rows in swept.groupby("method"):
         rows = rows.sort_values("percentile")
         assert rows["attempted_mean"].iloc[0] == always, method  # percentile 0: T = 0 sends all
@@ -217,3 +219,8 @@ def test_tiny_study_frontier_end_points(tiny_study):
     environments = (tiny_study / f"{SMALL_OUT}/environments.md").read_text()
     assert "## Synthetic scene, full frame (`default`)" in environments
     assert "load-accuracy frontier" in environments and "jasper" not in environments  # not points here
+    assert "the utilities against the controls (equal load)" in environments
+    claims = pd.read_csv(tiny_study / STUDY_OUT / "default/stats/frontier_claims.csv")
+    assert sorted(claims["claim"]) == [f"beats_distance_equal_load_{m}" for m in ("action", "ego_reward", "reward")]
+    assert claims["paper_value"].isna().all()
+    assert set(claims["verdict"]) <= {"direction holds", "inconclusive", "contradicted", "not evaluable"}

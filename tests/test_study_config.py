@@ -96,7 +96,8 @@ def test_no_match_no_candidates_and_the_matched_name_is_reserved():
 
 def test_frontier_roots_sweep_the_percentile_at_each_named_point():
     cfg = validate({"study": {"points": {"a": {}}, "match": None},
-                    "frontier": {"points": ["a"], "percentiles": [0, 50], "methods": ["action"]}})
+                    "frontier": {"points": ["a"], "percentiles": [0, 50], "methods": ["action"],
+                                 "random_probabilities": [1.0, 0.5]}})
     roots = frontier_roots(cfg, study_points(cfg))
     assert list(roots) == ["results/study/a/frontier/p0", "results/study/a/frontier/p50"]
     point, pct, sweep = roots["results/study/a/frontier/p50"]

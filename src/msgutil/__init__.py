@@ -2,8 +2,80 @@
 
 ``__version__`` is the installed distribution's version (pyproject.toml), so the
 replication report names the code that produced it.
+
+The public Python API for notebooks (docs/api.md), imported lazily so that
+``import msgutil`` stays cheap:
+
+- ``load_config(*paths, overrides=None)``: a validated configuration (defaults filled in);
+- ``build_field(config, raster=None, workdir=None)``: the field on the lattice from
+  ``field.raster`` (or the synthetic scene, written under ``workdir``);
+- ``run_one_mission(config, field, method, seed, ...)``: one simulated cell
+  (``MissionResult``: ``summary`` and per-step ``steps``);
+- ``collect_cells(root)``: a run's cells (``<root>/cells/**/*.json``) as a DataFrame.
 """
 
+from __future__ import annotations
+
 from importlib.metadata import version
+from pathlib import Path
 
 __version__ = version("msgutil")
+__all__ = ["__version__", "build_field", "collect_cells", "load_config", "run_one_mission"]
+
+
+def load_config(*paths, overrides: dict | None = None) -> dict:
+    """config/config.yaml (when no path is given) or the merged ``paths``, with ``overrides``
+    merged on top, validated (ConfigError names a bad key)."""
+    from msgutil import config
+
+    merged: dict = {}
+    for path in paths or (config.DEFAULT_CONFIG,):
+        merged = config.deep_merge(merged, config.load(path))
+    return config.validate(config.deep_merge(merged, overrides or {}))
+
+
+def build_field(config: dict, raster=None, workdir=None):
+    """The ``Field`` the pipeline's field stage builds: from ``raster`` or ``field.raster``,
+    else the configured synthetic scene, written to ``workdir`` (default: a temporary directory)."""
+    import tempfile
+
+    from msgutil.data.water import masked_field
+    from msgutil.stages.data import scene
+
+    raster = raster or config["field"]["raster"]
+    if raster is None:
+        workdir = Path(workdir or tempfile.mkdtemp(prefix="msgutil-"))
+        raster = workdir / "scene.tif"
+        scene(config, raster)
+    return masked_field({**config["field"], "raster": str(raster)}, config["mission"]["n_robots"])[0]
+
+
+def run_one_mission(config: dict, field, method: str, seed: int, quantile_set: str | None = None,
+                    handshake: bool = False, threshold: float | None = None, hyper=None):
+    """One cell of ``method`` (a paper method, a control, ``random_p<100 p>`` or a user's
+    method of ``experiment.custom_methods``) on ``field``.
+
+    ``hyper``: GP hyperparameters (default: the config's fixed ones, ``gp.length_scale_m``
+    etc.); ``threshold``: T (needed for the threshold methods; the baselines and random
+    have their own); ``quantile_set``: a name of ``experiment.quantile_sets`` (default: the first).
+    """
+    from msgutil.experiment.cells import Cell, hyper_from_config, run_mission_for
+    from msgutil.sim.utility import threshold_for
+
+    quantile_set = quantile_set or next(iter(config["experiment"]["quantile_sets"]))
+    if threshold is None:
+        threshold = threshold_for(method, {})
+    cell = Cell(method, quantile_set, int(seed), bool(handshake))
+    return run_mission_for(config, field, hyper or hyper_from_config(config), threshold, cell)
+
+
+def collect_cells(root):
+    """Every cell summary under ``<root>/cells`` (a run's output.dir) as one DataFrame, a row
+    per cell (the collect stage's columns: method, quantile_set, seed, handshake, threshold,
+    attempted, successful, rmse, ...)."""
+    from msgutil.stats.analysis import collect
+
+    paths = sorted(Path(root, "cells").rglob("*.json"))
+    if not paths:
+        raise FileNotFoundError(f"no cell files under {Path(root, 'cells')}")
+    return collect(paths, [p.with_suffix(".steps.csv") for p in paths])[0]

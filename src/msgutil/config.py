@@ -8,6 +8,7 @@ Errors name the offending key as a dotted path, e.g. ``experiment.quantile_sets.
 from __future__ import annotations
 
 import copy
+import importlib
 from importlib import resources
 from pathlib import Path
 
@@ -140,6 +141,7 @@ def _check_semantics(config: dict) -> None:
             f"{example['quantile_set']!r} is not one of experiment.quantile_sets "
             f"({', '.join(exp['quantile_sets'])})"
         )
+    _check_custom_methods(exp)
     th = config["thresholds"]
     if th["per_quantile_set"] and th["source"] != "calibrate":
         raise ConfigError("config key thresholds.per_quantile_set: needs thresholds.source: calibrate")
@@ -165,6 +167,35 @@ def _check_semantics(config: dict) -> None:
     window = config["field"]["window"]
     if window is not None and (window[2] < 1 or window[3] < 1):
         raise ConfigError("config key field.window: height and width must be at least 1 pixel")
+
+
+def import_object(spec: str):
+    """The object a ``module:attr`` spec names (attr may be dotted); ImportError otherwise."""
+    module_name, _, attr = spec.partition(":")
+    try:
+        obj = importlib.import_module(module_name)
+        for part in attr.split("."):
+            obj = getattr(obj, part)
+    except (ImportError, AttributeError) as err:
+        raise ImportError(f"cannot import {spec!r} ({type(err).__name__}: {err})") from None
+    return obj
+
+
+BUILTIN_METHODS = ("action", "always", "distance", "ego_reward", "never", "random", "reward")
+
+
+def _check_custom_methods(exp: dict) -> None:
+    """Every experiment.custom_methods entry: a free name that imports to a callable."""
+    for name, spec in exp["custom_methods"].items():
+        key = f"config key experiment.custom_methods.{name}"
+        if name in BUILTIN_METHODS or name.startswith("random_p"):
+            raise ConfigError(f"{key}: the name is taken by a built-in method ({', '.join(BUILTIN_METHODS)}, random_p<..>)")
+        try:
+            obj = import_object(spec)
+        except ImportError as err:
+            raise ConfigError(f"{key}: {err}; is its module on PYTHONPATH?") from None
+        if not callable(obj):
+            raise ConfigError(f"{key}: {spec!r} is not callable (a function or a class)")
 
 
 def load(*paths: str | Path) -> dict:
@@ -246,19 +277,34 @@ def study_points(config: dict) -> dict:
 def frontier_roots(config: dict, points: dict) -> dict:
     """{frontier root: (point root, percentile, configuration)} for every point of
     frontier.points and every percentile; each configuration is the point's with the
-    threshold percentile set, the frontier's methods and no handshake."""
+    threshold percentile set, the frontier's methods, the point's distance control and
+    custom methods, and no handshake. The random control's probability p runs in the root
+    of percentile 100 (1 - p) (frontier.random_probabilities); a percentile that only a
+    probability gives has a root with the random control alone."""
     frontier = config["frontier"]
     unknown = sorted(set(frontier["points"]) - set(points))
     if unknown:
         raise ConfigError(f"config key frontier.points: {unknown} are not study points ({', '.join(points)})")
+    swept = {float(pct): pct for pct in frontier["percentiles"]}
+    by_probability = {round(100 * (1 - p), 6): p for p in frontier["random_probabilities"]}
     out = {}
     for name in frontier["points"]:
         point = points[name]
         root = point["output"]["dir"]
-        for pct in frontier["percentiles"]:
+        for key in sorted(set(swept) | set(by_probability)):
+            pct = swept.get(key, key)
             cfg = copy.deepcopy(point)
+            exp = cfg["experiment"]
+            thresholds = key in swept
+            random = key in by_probability and "random" in exp["controls"]
             cfg["thresholds"]["percentile"] = pct
-            cfg["experiment"] |= {"methods": list(frontier["methods"]), "handshake": [False]}
+            exp |= {
+                "methods": list(frontier["methods"]) if thresholds else [],
+                "handshake": [False],
+                "controls": [c for c in exp["controls"] if (c == "distance" and thresholds) or (c == "random" and random)],
+                "random_probabilities": [by_probability[key]] if random else [],
+                "custom_methods": exp["custom_methods"] if thresholds else {},
+            }
             cfg["output"]["dir"] = f"{root}/frontier/p{pct:g}"
             out[cfg["output"]["dir"]] = (root, pct, cfg)
     return out
@@ -267,7 +313,7 @@ def frontier_roots(config: dict, points: dict) -> dict:
 def match_candidates(config: dict) -> dict:
     """{candidate name: validated configuration}: the Always-only runs the match chooses from."""
     study = config["study"]
-    always_only = {"experiment": {"methods": ["always"], "handshake": [False]}}
+    always_only = {"experiment": {"methods": ["always"], "handshake": [False], "controls": [], "custom_methods": {}}}
     return {
         name: _point(config, name, {"scene": scene} | always_only, f"{study['dir']}/match/{name}", study["seeds"])
         for name, scene in match_grid(config).items()

@@ -1,4 +1,5 @@
-# Table I, the handshake statistics and the claims from the collected cells.
+# Table I, the handshake statistics and the claims from the collected cells, and the
+# controls table (the controls and users' methods, never in Table I).
 # Stages: table, stats, point_statistics (msgutil.stages.outputs; msgutil.stats).
 
 
@@ -54,6 +55,8 @@ rule point_statistics:
         table_ci="{root}/tables/comms_ci.csv",
         table_ci_md="{root}/tables/comms_ci.md",
         handshake="{root}/stats/handshake_seeds.json",
+        controls_ci="{root}/tables/controls_ci.csv",
+        controls_ci_md="{root}/tables/controls_ci.md",
     log:
         "{root}/logs/point_statistics.log",
     conda:

@@ -91,6 +91,8 @@ RULE_KEYS = {
         "thresholds",
         "experiment.quantile_sets",
         "experiment.calibration_seeds",
+        "experiment.controls",
+        "experiment.custom_methods",
     ],
     "simulate": ["mission", "network", "sensor"],
     "point_statistics": ["statistics", "mission.n_robots", "mission.budget"],

@@ -2,6 +2,9 @@
 # utility methods swept over percentiles of the point's calibration utilities. Each
 # percentile is a root <point>/frontier/p<pct> whose cells (generated rules in
 # simulate.smk) reuse the point's field and GP; Always and Never are the point's own.
+# The controls ride along: distance at every percentile, random with probability p in
+# the root of percentile 100 (1 - p) (msgutil.config.frontier_roots); frontier_table also
+# writes the frontier claims (msgutil.stats.controls).
 # Stages: frontier_thresholds (msgutil.stages.calibration), frontier_table, frontier_figure,
 # environments_report (msgutil.stages.outputs; msgutil.stats.frontier, msgutil.reports.environments).
 
@@ -30,7 +33,8 @@ rule frontier_table:
         sweep=lambda w: [f"{r}/collected/cells.parquet" for r in frontier_of(w.root)],
         thresholds=lambda w: [f"{r}/thresholds.yaml" for r in frontier_of(w.root)],
     output:
-        "{root}/tables/frontier.csv",
+        table="{root}/tables/frontier.csv",
+        claims="{root}/stats/frontier_claims.csv",
     log:
         "{root}/logs/frontier_table.log",
     conda:
@@ -41,6 +45,7 @@ rule frontier_table:
     params:
         config=params_for("frontier_table"),
         percentiles=lambda w: [FRONTIERS[r][1] for r in frontier_of(w.root)],
+        point=lambda w: ROOT_NAMES[w.root],
     script:
         "../scripts/frontier_table.py"
 

@@ -56,8 +56,14 @@ def batch_config(root, batch):
     """The config keys a batch of cells reads: the mission and its cells' quantile sets."""
     cfg = ROOTS[root]
     sets = sorted({cell.quantile_set for cell in batch})
+    custom = sorted(
+        {c.method for c in batch} & set(cfg["experiment"]["custom_methods"])
+    )
     return subset(
-        cfg, RULE_KEYS["simulate"] + [f"experiment.quantile_sets.{q}" for q in sets]
+        cfg,
+        RULE_KEYS["simulate"]
+        + [f"experiment.quantile_sets.{q}" for q in sets]
+        + [f"experiment.custom_methods.{m}" for m in custom],
     )
 
 
@@ -70,6 +76,7 @@ THRESHOLDS = output_path(config, "thresholds")
 TABLE_EXT = ["csv", "md", "tex"]
 TABLES = expand(f"{RESULTS}/tables/comms.{{ext}}", ext=TABLE_EXT)
 TABLES_CI = expand(f"{RESULTS}/tables/comms_ci.{{ext}}", ext=["csv", "md"])
+CONTROLS_CI = expand(f"{RESULTS}/tables/controls_ci.{{ext}}", ext=["csv", "md"])
 STATS = f"{RESULTS}/stats/handshake_wilcoxon.json"
 UTILITIES = f"{RESULTS}/calibration/utilities.csv"
 COLLECTED = f"{RESULTS}/collected/cells.parquet"
@@ -104,10 +111,12 @@ ENVIRONMENTS_REPORT = f"{_STUDY_TOP}/environments.md"
 
 
 def point_outputs(root):
-    """What the study keeps of a point: Table I (with CIs), handshake tests, claims."""
+    """What the study keeps of a point: Table I (with CIs), the controls table, handshake
+    tests, claims."""
     return [
         *expand(f"{root}/tables/comms.{{ext}}", ext=TABLE_EXT),
         *expand(f"{root}/tables/comms_ci.{{ext}}", ext=["csv", "md"]),
+        *expand(f"{root}/tables/controls_ci.{{ext}}", ext=["csv", "md"]),
         f"{root}/stats/handshake_wilcoxon.json",
         f"{root}/stats/handshake_seeds.json",
         f"{root}/stats/claims.csv",

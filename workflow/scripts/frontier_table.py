@@ -1,4 +1,5 @@
-"""rule frontier_table: load and RMSE change with seed-bootstrap CIs per method and percentile."""
+"""rule frontier_table: load and RMSE change with seed-bootstrap CIs per method and percentile,
+and the frontier claims (each utility against distance-only at equal load)."""
 
 from msgutil.stages import outputs
 from msgutil.jobs import job
@@ -9,5 +10,7 @@ with job(snakemake.log[0], snakemake.threads):
         snakemake.input.point,
         dict(zip(snakemake.params.percentiles, snakemake.input.sweep)),
         dict(zip(snakemake.params.percentiles, snakemake.input.thresholds)),
-        snakemake.output[0],
+        snakemake.output.table,
+        snakemake.params.point,
+        snakemake.output.claims,
     )

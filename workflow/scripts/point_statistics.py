@@ -1,4 +1,5 @@
-"""rule point_statistics: the claims, Table I with CIs and the handshake over seeds of one root."""
+"""rule point_statistics: the claims, Table I with CIs and the handshake over seeds and the
+controls table of one root."""
 
 from msgutil.stages import outputs
 from msgutil.jobs import job
@@ -14,4 +15,6 @@ with job(snakemake.log[0], snakemake.threads):
         snakemake.output.table_ci,
         snakemake.output.table_ci_md,
         snakemake.output.handshake,
+        snakemake.output.controls_ci,
+        snakemake.output.controls_ci_md,
     )

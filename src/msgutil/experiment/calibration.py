@@ -174,19 +174,24 @@ def step_utilities(steps, statistic: str, name: str | None = None) -> np.ndarray
 
 
 def calibration_utilities(
-    field: Field, hyper: Hyper, spec: MissionSpec, quantile_sets: dict, seeds, statistic: str = "expected"
+    field: Field, hyper: Hyper, spec: MissionSpec, quantile_sets: dict, seeds, statistic: str = "expected",
+    controls=(), custom_methods: dict | None = None,
 ) -> dict:
-    """Finite utilities under Reward and Ego-reward, every message sent (``step_utilities``).
+    """Finite utilities under Reward and Ego-reward and every calibrated control or user's
+    method of ``controls`` (``custom_methods`` names the users'), every message sent
+    (``step_utilities``).
 
     One Always mission per (quantile set, calibration seed). Returns
     {quantile set: {utility name: (m,) array}}.
     """
+    names = (*THRESHOLD_NAMES, *controls)
     observed = {}
     for set_name, quantiles in quantile_sets.items():
-        per_name = {name: [] for name in THRESHOLD_NAMES}
+        per_name = {name: [] for name in names}
         for seed in seeds:
-            result = run_mission(field, hyper, spec, "always", quantiles, seed, record=THRESHOLD_NAMES)
-            for name in THRESHOLD_NAMES:
+            result = run_mission(field, hyper, spec, "always", quantiles, seed, record=names,
+                                 custom_methods=custom_methods)
+            for name in names:
                 per_name[name].append(step_utilities(result.steps, statistic, name))
         observed[set_name] = {name: np.concatenate(parts) for name, parts in per_name.items()}
     return observed
@@ -249,7 +254,8 @@ def own_run_thresholds(
 
 def pooled(observed: dict) -> dict:
     """{utility name: (m,) array} over every quantile set of ``calibration_utilities`` output."""
-    return {name: np.concatenate([by_name[name] for by_name in observed.values()]) for name in THRESHOLD_NAMES}
+    names = next(iter(observed.values()))
+    return {name: np.concatenate([by_name[name] for by_name in observed.values()]) for name in names}
 
 
 def _finite(values) -> np.ndarray:

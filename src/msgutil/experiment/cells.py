@@ -19,6 +19,7 @@ from msgutil.data.field import Field
 from msgutil.files import atomic_path, write_text
 from msgutil.sim.gp import Hyper, NumericalError
 from msgutil.sim.mission import MissionResult, MissionSpec, run_mission
+from msgutil.sim.controls import random_name
 from msgutil.sim.utility import THRESHOLD_METHODS, THRESHOLD_NAMES, threshold_for
 
 CELL_KEYS = ["method", "quantile_set", "seed", "handshake"]
@@ -40,8 +41,26 @@ class Cell:
         return f"{self.quantile_set}/{self.method}/{HANDSHAKE_DIR[self.handshake]}/seed{self.seed}"
 
 
+def control_methods(config: dict) -> list[str]:
+    """The cell method names of the controls and users' methods, in this order: distance,
+    random_p<100 p> per experiment.random_probabilities, then experiment.custom_methods."""
+    exp = config["experiment"]
+    out = ["distance"] if "distance" in exp["controls"] else []
+    if "random" in exp["controls"]:
+        out += [random_name(p) for p in exp["random_probabilities"]]
+    return out + list(exp["custom_methods"])
+
+
+def calibrated_controls(config: dict) -> list[str]:
+    """The controls and users' methods whose threshold the calibration sets (not random):
+    reads experiment.controls and experiment.custom_methods only."""
+    exp = config["experiment"]
+    return (["distance"] if "distance" in exp["controls"] else []) + list(exp["custom_methods"])
+
+
 def cells(config: dict) -> list[Cell]:
-    """Every cell of the experiment in a fixed order; Never has no handshake twin."""
+    """Every cell of the experiment in a fixed order; Never has no handshake twin; the
+    controls and users' methods (``control_methods``) run without handshake only."""
     exp = config["experiment"]
     out = []
     for quantile_set in exp["quantile_sets"]:
@@ -50,6 +69,8 @@ def cells(config: dict) -> list[Cell]:
                 if method == "never" and handshake:
                     continue
                 out.extend(Cell(method, quantile_set, seed, handshake) for seed in exp["seeds"])
+        for method in control_methods(config):
+            out.extend(Cell(method, quantile_set, seed, False) for seed in exp["seeds"])
     return out
 
 
@@ -91,7 +112,8 @@ def read_thresholds(path, quantile_set: str | None = None) -> dict:
     data = read_yaml(path)
     source = data.get("by_quantile_set", {}).get(quantile_set, data)
     out = {name: source[name] for name in THRESHOLD_NAMES}
-    return out | {name: source[name] for name in THRESHOLD_METHODS if name in source}
+    extra = [*THRESHOLD_METHODS, *data.get("controls", ())]
+    return out | {name: source[name] for name in extra if name in source}
 
 
 def run_mission_for(config: dict, field: Field, hyper: Hyper, threshold: float, cell: Cell) -> MissionResult:
@@ -99,7 +121,8 @@ def run_mission_for(config: dict, field: Field, hyper: Hyper, threshold: float, 
     quantiles = config["experiment"]["quantile_sets"][cell.quantile_set]
     spec = MissionSpec.from_config(config)
     try:
-        result = run_mission(field, hyper, spec, cell.method, quantiles, cell.seed, cell.handshake, threshold)
+        result = run_mission(field, hyper, spec, cell.method, quantiles, cell.seed, cell.handshake, threshold,
+                             custom_methods=config["experiment"].get("custom_methods"))
     except NumericalError as err:
         raise NumericalError(f"cell {cell.stem}: {err}") from None
     result.summary["quantile_set"] = cell.quantile_set

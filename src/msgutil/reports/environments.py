@@ -7,7 +7,7 @@ import math
 
 import pandas as pd
 
-from msgutil.stats import frontier as fr
+from msgutil.stats import controls, frontier as fr
 from msgutil.stats.analysis import format_number
 from msgutil.reports.replication import table_ci_section
 
@@ -35,6 +35,14 @@ def _frontier_table(table: pd.DataFrame) -> list[str]:
     return lines
 
 
+CONTROLS_INTRO = (
+    "Distance-only (u = 1: send when teammates are believed near) and Random (send with probability p) "
+    "are controls, not in the paper. Equal load: the utility method's error and CI are interpolated "
+    "linearly in load at each control point inside the utility method's load range "
+    "(docs/interpretations.md, \"Controls\").\n"
+)
+
+
 def environments_markdown(environments: dict, reported: dict, max_load: float) -> str:
     """results/environments.md: a section per environment (the synthetic default and the real
     scenes) with Table I and its CIs beside the paper's, every claim's verdict and, where one
@@ -56,5 +64,7 @@ def environments_markdown(environments: dict, reported: dict, max_load: float) -
         lines += [f"### {title}: claims", ""] + _claims_table(env["claims"]) + [""]
         if env["frontier"] is not None:
             lines += [f"### {title}: load-accuracy frontier", "", fr.dominance_text(env["frontier"], max_load)]
+            lines += [f"### {title}: the utilities against the controls (equal load)", "", CONTROLS_INTRO,
+                      controls.control_text(env["frontier"], max_load)]
             lines += _frontier_table(env["frontier"]) + [""]
     return "\n".join(lines).rstrip("\n") + "\n"

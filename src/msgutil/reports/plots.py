@@ -58,8 +58,11 @@ STYLE = {
 PNG_DPI = 150
 
 
+CONTROL_GREYS = {"distance": "0.35", "random": "0.65"}  # the controls are drawn in grey
+
+
 def _colour(method: str) -> str:
-    return METHOD_COLOURS.get(method, "0.4")
+    return METHOD_COLOURS.get(method, CONTROL_GREYS.get(method, "0.4"))
 
 
 def _save(fig: Figure, stem) -> tuple[Path, Path]:
@@ -315,7 +318,8 @@ def frontier(table: pd.DataFrame, stem) -> tuple[Path, Path]:
             xerr = [x - rows["attempted_ci_low"], rows["attempted_ci_high"] - x]
             yerr = [y - rows["rmse_change_ci_low"], rows["rmse_change_ci_high"] - y]
             swept = rows["percentile"].notna().any()
-            ax.errorbar(x, y, xerr=xerr, yerr=yerr, color=_colour(method), marker="o" if swept else "s",
+            style = {"ls": "--" if method in CONTROL_GREYS else "-"}
+            ax.errorbar(x, y, xerr=xerr, yerr=yerr, color=_colour(method), marker="o" if swept else "s", **style,
                         ms=4 if swept else 7, lw=1.5 if swept else 0, elinewidth=0.8, capsize=2,
                         label=DISPLAY_NAMES.get(method, method))
             if swept:

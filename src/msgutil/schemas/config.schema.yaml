@@ -283,6 +283,32 @@ properties:
         minItems: 1
         uniqueItems: true
         default: [false, true]
+      controls:
+        description: >
+          Control methods (not in the paper, docs/interpretations.md "Controls"), run without
+          the handshake and kept out of Table I and the paper's tests: distance (u^j = 1, U the
+          mean p_est, threshold calibrated like the paper's) and random (send with each
+          probability of random_probabilities; cells named random_p<100 p>).
+        type: array
+        items: {enum: [distance, random]}
+        uniqueItems: true
+        default: [distance, random]
+      random_probabilities:
+        description: Send probabilities of the random control, one method random_p<100 p> each (random_p25 for 0.25).
+        type: array
+        items: {type: number, minimum: 0, maximum: 1}
+        uniqueItems: true
+        default: [0.25, 0.5, 0.75]
+      custom_methods:
+        description: >
+          Users' own methods (docs/extending.md): short name (used in file paths) to
+          "module:attribute", a callable u(ctx, msg, own_before, mate) -> float or a class
+          instantiated without arguments. Each is calibrated like distance and run like the
+          controls; a spec that cannot be imported is a config error.
+        type: object
+        propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+        additionalProperties: {type: string, pattern: "^[A-Za-z_][A-Za-z0-9_.]*:[A-Za-z_][A-Za-z0-9_.]*$"}
+        default: {}
       example_paths:
         description: Cell shown in the example-path figure (the paper shows Extrema for Action and Reward).
         type: object
@@ -363,6 +389,15 @@ properties:
         minItems: 1
         uniqueItems: true
         default: [action, ego_reward, reward]
+      random_probabilities:
+        description: >
+          Send probabilities of the random control on the frontier. Probability p runs in the
+          frontier root of percentile 100 (1 - p) (root p<100 (1 - p)>), a root of its own if
+          that percentile is not in percentiles; the default pairs p = 1 - percentile / 100.
+        type: array
+        items: {type: number, minimum: 0, maximum: 1}
+        uniqueItems: true
+        default: [1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05]
       points:
         description: Study points that get a frontier (names in study.points).
         type: array

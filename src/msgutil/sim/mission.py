@@ -17,6 +17,7 @@ import numpy as np
 
 from msgutil.data.field import Field
 from msgutil.sim.gp import Hyper, Lattice, LatticeGP, NumericalError
+from msgutil.sim.controls import weighted
 from msgutil.sim.network import delivered, p_estimated
 from msgutil.sim.objective import Objective
 from msgutil.sim.planner import Grid, plan
@@ -150,6 +151,7 @@ def run_mission(
     gp_class=LatticeGP,
     objective_class=Objective,
     utilities: Mapping | None = None,
+    custom_methods: Mapping | None = None,
     keep_state: bool = False,
 ) -> MissionResult:
     """Simulate one cell.
@@ -164,17 +166,22 @@ def run_mission(
 
     gp_class, objective_class and utilities (a name -> utility mapping replacing
     the registry) let tests run the same mission on the slow reference
-    implementation (msgutil.sim.reference); keep_state keeps the final robots and
-    the first-hand measurements in the result.
+    implementation (msgutil.sim.reference); custom_methods ({name: 'module:attr'},
+    config experiment.custom_methods) names users' own methods; keep_state keeps the
+    final robots and the first-hand measurements in the result.
     """
-    lookup = get_utility if utilities is None else utilities.__getitem__
+    if utilities is None:
+        def lookup(name):
+            return get_utility(name, custom_methods)
+    else:
+        lookup = utilities.__getitem__
     utility = lookup(method)
     if threshold is None:
         threshold = threshold_for(method, {})
     recorded = {name: lookup(name) for name in record}
     lattice = Lattice(field.x_m, field.y_m, hyper)
     grid = grid_of(field, spec.distance_unit)
-    ctx = Context(grid, objective_class(quantiles, field.valid_points(), spec.objective_c), spec.tie_rtol)
+    ctx = Context(grid, objective_class(quantiles, field.valid_points(), spec.objective_c), spec.tie_rtol, int(seed))
     prior = gp_class(lattice)
     starts = launch_cells(field.cell_valid, spec.n_robots, spec.spread_alpha, seed)
     n = spec.n_robots
@@ -197,20 +204,21 @@ def run_mission(
             me.path.append(me.cell)
             rows, cols = grid.points(me.cell)
             noise = stream(seed, "noise", i, k).normal(0.0, spec.noise_sd, len(rows))
-            msg = Message(i, me.cell, rows, cols, field.values[rows, cols] + noise)
+            msg = Message(i, me.cell, rows, cols, field.values[rows, cols] + noise, t)
             firsthand.append((rows, cols, msg.y))
 
             mates = sorted(me.mates)
             p_est = np.array([p_estimated(grid.distance(me.cell, me.mates[j].cell), spec.eta, spec.radius_m) for j in mates])
             u = np.array([utility(ctx, msg, me.model, me.mates[j]) for j in mates])
-            expected = expected_utility(u, p_est) if mates else 0.0
+            expected = expected_utility(u, p_est if weighted(utility) else np.ones_like(p_est)) if mates else 0.0
             send = bool(mates) and decide(expected, threshold)
             row = {"step": t, "robot": i, "row": me.cell[0], "col": me.cell[1]}
             row.update({f"u_{j}": (u[mates.index(j)] if j in me.mates else math.nan) for j in range(n)})
             row.update({"utility": expected, "sent": send})
             for name, fn in recorded.items():
                 values = np.array([fn(ctx, msg, me.model, me.mates[j]) for j in mates])
-                row[f"U_{name}"] = expected_utility(values, p_est) if mates else math.nan
+                weights = p_est if weighted(fn) else np.ones_like(p_est)
+                row[f"U_{name}"] = expected_utility(values, weights) if mates else math.nan
                 row.update({f"u_{name}_{j}": (values[mates.index(j)] if j in me.mates else math.nan) for j in range(n)})
 
             me.receive(msg)

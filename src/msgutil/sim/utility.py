@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from msgutil.sim import controls
 from msgutil.sim.gp import LatticeGP, NumericalError
 from msgutil.sim.objective import Objective
 from msgutil.sim.planner import Grid, best_moves
@@ -27,6 +28,7 @@ class Message:
     rows: np.ndarray
     cols: np.ndarray
     y: np.ndarray
+    step: int = 0  # the global step t at which it was measured
     _added: weakref.WeakKeyDictionary = field(default_factory=weakref.WeakKeyDictionary, repr=False)
 
     def added_to(self, model: LatticeGP) -> LatticeGP:
@@ -82,11 +84,13 @@ class Teammate(Knowledge):
 
 @dataclass(frozen=True)
 class Context:
-    """What every utility may use: geometry, the objective and the planner's tie tolerance."""
+    """What every utility may use: geometry, the objective, the planner's tie tolerance and
+    the cell's seed (for a method's own ``msgutil.sim.streams`` stream)."""
 
     grid: Grid
     objective: Objective
     tie_rtol: float
+    seed: int = 0
 
 
 def reward(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
@@ -126,6 +130,9 @@ def never(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> 
     return 0.0
 
 
+for _fn, _reads in ((reward, True), (action, True), (ego_reward, False), (always, False), (never, False)):
+    _fn.reads_beliefs = _reads
+
 UTILITIES = {
     "action": action,
     "always": always,
@@ -141,23 +148,37 @@ THRESHOLD_NAMES = ("reward", "ego_reward")
 THRESHOLD_METHODS = tuple(sorted(THRESHOLD_OF))
 
 
-def get_utility(name: str):
-    """The utility function registered under a config name."""
-    try:
+def get_utility(name: str, custom: dict | None = None):
+    """The method registered under a config name: a paper utility, a control (``distance``,
+    ``random_p<100 p>``) or a user's method of ``custom`` ({name: 'module:attr'})."""
+    if name in UTILITIES:
         return UTILITIES[name]
-    except KeyError:
-        raise ValueError(f"unknown utility {name!r}; valid names: {', '.join(sorted(UTILITIES))}") from None
+    if name in controls.CONTROLS:
+        return controls.CONTROLS[name]
+    if controls.random_probability(name) is not None:
+        return controls.random_draw
+    if custom and name in custom:
+        return controls.load_method(custom[name])
+    valid = ", ".join([*sorted(UTILITIES), *controls.CONTROLS, "random_p<100 p>", *(custom or {})])
+    raise ValueError(f"unknown utility {name!r}; valid names: {valid}")
 
 
 def threshold_for(method: str, thresholds: dict) -> float:
-    """T for a method: its own thresholds[method] if given (e.g. 'action'), else T_rw or
-    T_ego from thresholds {'reward', 'ego_reward'}; 0 for Always, inf for Never."""
+    """T for a method: its own thresholds[method] if given (e.g. 'action', or a control's or
+    user's method), else T_rw or T_ego from thresholds {'reward', 'ego_reward'}; 0 for
+    Always, inf for Never, 1 - p for random_p<100 p> (``msgutil.sim.controls``)."""
     if method == "always":
         return 0.0
     if method == "never":
         return math.inf
-    own = get_utility(method).__name__
-    name = own if own in thresholds else THRESHOLD_OF[own]
+    p = controls.random_probability(method)
+    if p is not None:
+        return round(1.0 - p, 12)
+    own = UTILITIES[method].__name__ if method in UTILITIES else method
+    name = own if own in thresholds else THRESHOLD_OF.get(own, own)
+    if name not in thresholds and method not in UTILITIES and method not in controls.CONTROLS:
+        valid = ", ".join([*sorted(UTILITIES), *controls.CONTROLS, "random_p<100 p>"])
+        raise ValueError(f"unknown utility {method!r}; valid names: {valid}, or a user's method with its own threshold")
     if name not in thresholds:
         raise ValueError(f"method {method!r} needs the {name!r} threshold; none was given")
     return float(thresholds[name])

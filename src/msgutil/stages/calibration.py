@@ -18,6 +18,7 @@ from msgutil.experiment import calibration, cells as experiment
 from msgutil.files import atomic_path
 from msgutil.sim.gp import Hyper
 from msgutil.sim.mission import MissionSpec
+from msgutil.sim.utility import THRESHOLD_NAMES
 
 
 def fit_gp(config: dict, field_npz, out_yaml) -> None:
@@ -62,11 +63,16 @@ def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None
     exp, th = config["experiment"], config["thresholds"]
     fld, hyper, spec = Field.load(field_npz), experiment.read_hyper(gp_yaml), MissionSpec.from_config(config)
     sets, seeds = exp["quantile_sets"], exp["calibration_seeds"]
-    observed = calibration.calibration_utilities(fld, hyper, spec, sets, seeds, th["statistic"])
+    controls = experiment.calibrated_controls(config)
+    observed = calibration.calibration_utilities(
+        fld, hyper, spec, sets, seeds, th["statistic"], controls, exp["custom_methods"]
+    )
     all_sets = calibration.pooled(observed)
     calibrated = calibration.thresholds_from(all_sets, th["percentile"])
-    chosen = calibrated if th["source"] == "calibrate" else {name: th[name] for name in calibrated}
+    # thresholds.source: fixed fixes the paper's T_rw and T_ego; the controls' are always calibrated
+    chosen = calibrated if th["source"] == "calibrate" else calibrated | {name: th[name] for name in THRESHOLD_NAMES}
     record = {
+        "controls": controls,
         "source": th["source"],
         "percentile": th["percentile"],
         "per_quantile_set": th["per_quantile_set"],
@@ -126,4 +132,5 @@ def frontier_thresholds(utilities_csv, percentile: float, out_yaml) -> None:
     chosen = calibration.thresholds_from(read_utilities(utilities_csv), percentile)
     if percentile == 0:
         chosen = dict.fromkeys(chosen, 0.0)
-    experiment.write_yaml({"source": "frontier", "percentile": percentile} | _snapped(chosen), out_yaml)
+    controls = sorted(set(chosen) - set(THRESHOLD_NAMES))
+    experiment.write_yaml({"source": "frontier", "percentile": percentile, "controls": controls} | _snapped(chosen), out_yaml)

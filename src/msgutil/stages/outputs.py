@@ -10,14 +10,14 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from msgutil.stats import analysis, claims, frontier, inference
+from msgutil.stats import analysis, claims, controls as control_stats, frontier, inference
 from msgutil.experiment import cells as experiment
 from msgutil.reports import environments as environments_report, plots, replication as report, study as study_report
 from msgutil.config import MATCHED
 from msgutil.data.field import Field
 from msgutil.files import atomic_path, write_text
 from msgutil.stages.calibration import read_utilities
-from msgutil.sim.utility import THRESHOLD_NAMES, UTILITIES, threshold_for
+from msgutil.sim.utility import THRESHOLD_NAMES
 
 
 def example_paths(json_paths) -> dict:
@@ -29,14 +29,19 @@ def example_paths(json_paths) -> dict:
     return out
 
 
+def _paper(parquet) -> pd.DataFrame:
+    """The paper's methods' rows of a collected Parquet file (``analysis.paper_cells``)."""
+    return analysis.paper_cells(pd.read_parquet(parquet))
+
+
 def table(cells_parquet, out_csv, out_md, out_tex) -> None:
-    """Table I from the collected cells."""
-    analysis.write_table(analysis.table_one(pd.read_parquet(cells_parquet)), out_csv, out_md, out_tex)
+    """Table I from the collected cells (the paper's five methods)."""
+    analysis.write_table(analysis.table_one(_paper(cells_parquet)), out_csv, out_md, out_tex)
 
 
 def stats(cells_parquet, out_json) -> None:
     """The handshake Wilcoxon test from the collected cells."""
-    analysis.write_rounded_json(analysis.handshake_wilcoxon(pd.read_parquet(cells_parquet)), out_json)
+    analysis.write_rounded_json(analysis.handshake_wilcoxon(_paper(cells_parquet)), out_json)
 
 
 CSV_FLOAT_FORMAT = "%.10g"
@@ -49,14 +54,16 @@ def _write_csv(frame: pd.DataFrame, path) -> None:
 
 
 def point_statistics(config: dict, point: str, cells_parquet, steps_parquet, reported_yaml,
-                     out_claims_csv, out_table_ci_csv, out_table_ci_md, out_handshake_json) -> None:
-    """One point's claims (``claims.point_claims``), Table I with CIs (CSV, Markdown) and the
-    handshake over seeds.
+                     out_claims_csv, out_table_ci_csv, out_table_ci_md, out_handshake_json,
+                     out_controls_csv=None, out_controls_md=None) -> None:
+    """One point's claims (``claims.point_claims``), Table I with CIs (CSV, Markdown), the
+    handshake over seeds, and the controls table (``inference.controls_table_ci``: the
+    controls and users' methods with the same columns and CIs, against Always).
 
     Config keys: ``mission`` (n_robots, budget) and ``statistics`` (n_resamples, seed).
     """
-    cells = pd.read_parquet(cells_parquet)
-    steps = pd.read_parquet(steps_parquet)
+    every = pd.read_parquet(cells_parquet)
+    cells, steps = analysis.paper_cells(every), _paper(steps_parquet)
     mission, statistics = config["mission"], config["statistics"]
     n_resamples, seed = statistics["n_resamples"], statistics["seed"]
     context = {"n_robots": mission["n_robots"], "steps": mission["n_robots"] * mission["budget"]}
@@ -67,6 +74,10 @@ def point_statistics(config: dict, point: str, cells_parquet, steps_parquet, rep
     write_text(out_table_ci_md, inference.table_ci_markdown(table_ci))
     boot = inference.seed_bootstrap(cells["seed"], n_resamples, seed)
     analysis.write_rounded_json(inference.handshake_over_seeds(cells, boot, seed)[0], out_handshake_json)
+    if out_controls_csv is not None:
+        controls = inference.controls_table_ci(every, n_resamples, seed)
+        _write_csv(controls, out_controls_csv)
+        write_text(out_controls_md, inference.table_ci_markdown(controls))
 
 
 def study(points: list[str], claims_csvs, table_ci_csvs, reported_yaml, match_yaml, out_claims_csv,
@@ -88,16 +99,16 @@ def study(points: list[str], claims_csvs, table_ci_csvs, reported_yaml, match_ya
 def figure(name: str, inputs, stem, example: dict | None = None) -> None:
     """Draw figure ``name`` from the rule's inputs (see workflow/rules/figures.smk)."""
     if name in ("tradeoff", "rmse"):
-        cells = pd.read_parquet(inputs.cells)
+        cells = _paper(inputs.cells)
         (plots.tradeoff if name == "tradeoff" else plots.rmse_boxes)(cells, stem)
     elif name in ("cumulative_load", "transmissions"):
-        series = analysis.step_series(pd.read_parquet(inputs.steps))
+        series = analysis.step_series(_paper(inputs.steps))
         (plots.cumulative_load if name == "cumulative_load" else plots.transmissions_over_time)(series, stem)
     elif name == "example_paths":
         title = f"Example paths, {example['quantile_set']} quantiles, seed {example['seed']}"
         plots.example_paths(Field.load(inputs.field), example_paths(inputs.example), stem, title)
     elif name == "handshake":
-        plots.handshake(pd.read_parquet(inputs.cells), experiment.read_json(inputs.stats), stem)
+        plots.handshake(_paper(inputs.cells), experiment.read_json(inputs.stats), stem)
     elif name == "thresholds":
         thresholds = experiment.read_thresholds(inputs.thresholds)
         plots.threshold_histogram(read_utilities(inputs.utilities), thresholds, stem)
@@ -109,7 +120,7 @@ def figure(name: str, inputs, stem, example: dict | None = None) -> None:
 
 def replication_report(config: dict, inputs, raster, out_md) -> None:
     """results/replication.md: the paper's numbers beside the regenerated ones."""
-    cells = pd.read_parquet(inputs.cells)
+    cells = _paper(inputs.cells)
     hyper = experiment.read_yaml(inputs.gp)
     thresholds = experiment.read_yaml(inputs.thresholds)
     mission = config["mission"]
@@ -143,17 +154,22 @@ def matched_summary(choice: dict) -> dict:
     }
 
 
-def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dict, out_csv) -> None:
-    """The frontier table from the point's cells and {percentile: collected cells / thresholds.yaml}."""
+def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dict, out_csv,
+                   point: str | None = None, out_claims_csv=None) -> None:
+    """The frontier table from the point's cells and {percentile: collected cells / thresholds.yaml},
+    and the point's frontier claims ("beats distance-only at equal load",
+    ``controls.frontier_claims``) beside it."""
     stats_ = config["statistics"]
     table = frontier.frontier_table(
         pd.read_parquet(point_cells),
         {pct: pd.read_parquet(path) for pct, path in sweep_cells.items()},
-        {pct: {m: threshold_for(m, experiment.read_thresholds(path)) for m in UTILITIES} for pct, path in thresholds.items()},
+        {pct: experiment.read_thresholds(path) for pct, path in thresholds.items()},
         stats_["n_resamples"],
         stats_["seed"],
     )
     _write_csv(table, out_csv)
+    if out_claims_csv is not None:
+        _write_csv(control_stats.frontier_claims(point, table), out_claims_csv)
 
 
 def frontier_figure(table_csv, stem) -> None:

@@ -25,6 +25,7 @@ import pandas as pd
 from msgutil.experiment.cells import CELL_KEYS, read_json
 from msgutil.files import atomic_path, write_text
 from msgutil.numerics import commit, paired_difference
+from msgutil.sim.controls import random_probability
 from msgutil.sim.mission import check_counts
 from msgutil.sim.utility import UTILITIES
 
@@ -35,6 +36,8 @@ DISPLAY_NAMES = {
     "ego_reward": "Ego-reward",
     "never": "Never",
     "reward": "Reward",
+    "distance": "Distance-only",
+    "random": "Random",
 }
 PAIR_KEYS = ["quantile_set", "seed"]
 TABLE_COLUMNS = [
@@ -56,7 +59,18 @@ def method_order(methods) -> list[str]:
     """The given method names in the paper's order (unknown names last, sorted)."""
     present = set(methods)
     known = [m for m in METHODS if m in present]
-    return known + sorted(present - set(METHODS))
+
+    def rank(name):  # the controls: distance, random, random_p<..> by p; then users' methods
+        p = random_probability(name)
+        return (0 if name == "distance" else 1 if name == "random" else 2 if p is not None else 3, p or 0.0, name)
+
+    return known + sorted(present - set(METHODS), key=rank)
+
+
+def paper_cells(frame: pd.DataFrame) -> pd.DataFrame:
+    """The rows (cells or steps) of the paper's five methods: the controls and users' methods
+    (``msgutil.sim.controls``) never enter Table I, its figures or the paper's tests."""
+    return frame[frame["method"].isin(METHODS)]
 
 
 def _sort_by_method(frame: pd.DataFrame, then: list[str]) -> pd.DataFrame:

@@ -14,6 +14,8 @@ import numpy as np
 import pandas as pd
 
 from msgutil.numerics import commit_columns
+from msgutil.sim.controls import CONTROL_NAMES, family
+from msgutil.sim.utility import threshold_for
 from msgutil.stats import inference
 from msgutil.stats.analysis import DISPLAY_NAMES, no_handshake, method_order, percent_change_vs_always
 
@@ -58,8 +60,9 @@ def _row(method: str, own: pd.DataFrame, always: pd.DataFrame, boot: inference.S
 def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_resamples: int, seed: int) -> pd.DataFrame:
     """The frontier rows (``COLUMNS``): Always and Never from ``point_cells`` (the point's
     collected cells), then every method of every ``sweep[percentile]`` frame (that
-    percentile's collected cells) with its threshold from ``thresholds[percentile]``
-    ({method: T}). Rows are sorted by method (paper order), then percentile. Every row is
+    percentile's collected cells) with its threshold ``threshold_for(method,
+    thresholds[percentile])`` (that root's ``read_thresholds``). The random control's
+    rows (random_p<100 p> cells) are method ``random`` with T = 1 - p. Rows are sorted by method (paper order), then percentile. Every row is
     evaluated on the same seed resamples. Loads and errors are at their committed resolution
     (``numerics.commit``); thresholds are the snapped ones.
     """
@@ -72,7 +75,8 @@ def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_r
         swept = no_handshake(cells)
         for method in method_order(swept["method"]):
             own = swept[swept["method"] == method]
-            rows.append(_row(method, own, always, boot) | {"percentile": pct, "threshold": thresholds[pct][method]})
+            threshold = threshold_for(method, thresholds[pct])
+            rows.append(_row(family(method), own, always, boot) | {"percentile": pct, "threshold": threshold})
     table = pd.DataFrame(rows)[COLUMNS]
     rank = {m: i for i, m in enumerate(method_order(table["method"]))}
     ordered = table.assign(_rank=table["method"].map(rank)).sort_values(["_rank", "percentile"], kind="stable")
@@ -88,14 +92,15 @@ def _curve(table: pd.DataFrame, method: str) -> pd.DataFrame:
 
 
 def dominance(table: pd.DataFrame) -> list[dict]:
-    """Where one swept method has lower RMSE change than another at equal load, CIs apart.
+    """Where one swept method has lower RMSE change than another at equal load, CIs apart
+    (the controls are compared by ``msgutil.stats.controls``).
 
     Each method's RMSE change and its CI bounds are interpolated linearly in load
     between its percentile points; on ``LOAD_GRID_POINTS`` loads of the range both
     methods cover, method A dominates B where A's upper bound is below B's lower bound.
     Returns one dict per maximal load interval: ``better, worse, load_from, load_to``.
     """
-    methods = [m for m in method_order(table["method"]) if m not in ENDPOINTS]
+    methods = [m for m in method_order(table["method"]) if m not in ENDPOINTS + CONTROL_NAMES]
     out = []
     for a in methods:
         for b in methods:

@@ -32,6 +32,7 @@ from statsmodels.stats.multitest import multipletests
 
 from msgutil.stats.analysis import (
     DISPLAY_NAMES,
+    METHODS,
     TABLE_COLUMNS,
     no_handshake,
     handshake_wilcoxon,
@@ -247,6 +248,16 @@ def table_one_ci(cells: pd.DataFrame, n_resamples: int = N_RESAMPLES, seed: int 
             rows.append((method, column, value, *percentile_ci(value, draws)))
     frame = pd.DataFrame(rows, columns=["method", "entry", "estimate", "ci_low", "ci_high"])
     return commit_columns(frame, ["estimate", "ci_low", "ci_high"], frame["entry"].map(entry_unit))
+
+
+def controls_table_ci(cells: pd.DataFrame, n_resamples: int = N_RESAMPLES, seed: int = 0) -> pd.DataFrame:
+    """The controls table: ``table_one_ci`` rows of every method outside the paper's five
+    (controls and users' methods, one per random_p<100 p>), changes against Always, on the
+    same seed resamples as Table I's CIs (the seeds of the collected cells)."""
+    base = no_handshake(cells)
+    extra = base[~base["method"].isin(METHODS)]
+    table = table_one_ci(pd.concat([base[base["method"] == "always"], extra]), n_resamples, seed)
+    return table[table["method"] != DISPLAY_NAMES["always"]].reset_index(drop=True)
 
 
 def format_ci(value: float, low: float, high: float, undefined: str = "--") -> str:

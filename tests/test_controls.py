@@ -1,0 +1,159 @@
+"""The controls (issue 17): random sending and distance-only, their names, thresholds,
+determinism, the cell grid, the frontier roots, and the comparison at equal load."""
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from conftest import SIM_HYPER, corner_invalid, make_field
+from msgutil.config import ConfigError, frontier_roots, study_points, validate
+from msgutil.experiment.cells import calibrated_controls, cells, control_methods
+from msgutil.sim.controls import family, random_name, random_probability
+from msgutil.sim.mission import MissionSpec, run_mission
+from msgutil.sim.utility import get_utility, threshold_for
+from msgutil.stats import controls
+
+Q = (0.5, 0.9, 0.99)
+FIELD = make_field(10, 3, extent=(50.0, 50.0), seed=21, invalid=corner_invalid(10))
+SPEC = MissionSpec()
+SEEDS = (1, 2)
+
+
+def run(method, seed, threshold=None):
+    return run_mission(FIELD, SIM_HYPER, SPEC, method, Q, seed, threshold=threshold)
+
+
+def counts(result):
+    return result.summary["attempted"], result.summary["successful"]
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_random_at_probability_0_is_never_and_at_1_is_always(seed):
+    never, always = run("never", seed), run("always", seed)
+    p0 = run(random_name(0), seed, threshold_for(random_name(0), {}))
+    p1 = run(random_name(1), seed, threshold_for(random_name(1), {}))
+    assert counts(p0) == counts(never) and counts(p1) == counts(always)
+    assert p0.summary["paths"] == never.summary["paths"] and p0.summary["rmse"] == never.summary["rmse"]
+    assert p1.summary["paths"] == always.summary["paths"] and p1.summary["rmse"] == always.summary["rmse"]
+
+
+def test_random_sends_about_p_and_is_deterministic_and_independent_of_other_draws():
+    name = random_name(0.5)
+    first, again = run(name, 1, 0.5), run(name, 1, 0.5)
+    assert first.steps == again.steps and first.summary == again.summary
+    sent = np.array([s["sent"] for s in first.steps] + [s["sent"] for s in run(name, 2, 0.5).steps])
+    assert 0.2 < sent.mean() < 0.8  # 80 Bernoulli(0.5) decisions
+    # the draw of step t of robot i is the same whatever p is: a smaller p sends a subset
+    low = run(random_name(0.25), 1, 0.75)
+    assert all(a["utility"] == b["utility"] for a, b in zip(first.steps, low.steps))
+    assert all(b["sent"] <= a["sent"] for a, b in zip(first.steps, low.steps))
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_distance_at_threshold_0_is_always(seed):
+    always, distance = run("always", seed), run("distance", seed, 0.0)
+    assert counts(distance) == counts(always)
+    for key in ("paths", "rmse", "estimates"):
+        assert distance.summary[key] == always.summary[key]
+    assert [s["reached"] for s in distance.steps] == [s["reached"] for s in always.steps]
+
+
+def test_distance_score_is_the_mean_estimated_delivery_probability():
+    result = run("distance", 1, 0.8)
+    for step in result.steps:
+        assert 0.0 <= step["utility"] <= 1.0
+        assert step["sent"] == (step["utility"] >= 0.8)
+    assert any(s["sent"] for s in result.steps) and not all(s["sent"] for s in result.steps)
+
+
+def test_names_and_thresholds():
+    assert [random_name(p) for p in (0.25, 0.5, 0.05, 1, 0)] == [
+        "random_p25", "random_p50", "random_p5", "random_p100", "random_p0"]
+    assert random_probability("random_p12.5") == 0.125 and random_probability("reward") is None
+    assert family("random_p25") == "random" and family("distance") == "distance"
+    assert threshold_for("random_p25", {}) == 0.75
+    assert threshold_for("distance", {"reward": 1, "ego_reward": 2, "distance": 0.3}) == 0.3
+    with pytest.raises(ValueError, match="distance"):
+        threshold_for("distance", {"reward": 1, "ego_reward": 2})
+    with pytest.raises(ValueError, match="unknown utility 'nope'"):
+        get_utility("nope")
+
+
+def test_controls_are_in_the_cell_grid_without_handshake():
+    cfg = validate({})
+    assert control_methods(cfg) == ["distance", "random_p25", "random_p50", "random_p75"]
+    assert calibrated_controls(cfg) == ["distance"]
+    grid = cells(cfg)
+    extra = [c for c in grid if c.method in control_methods(cfg)]
+    assert len(extra) == 4 * 3 * 5 and not any(c.handshake for c in extra)
+    assert len(cells(validate({"experiment": {"controls": []}}))) == len(grid) - len(extra)
+
+
+def test_frontier_roots_map_each_probability_to_the_percentile_100_times_1_minus_p():
+    cfg = validate({"frontier": {"percentiles": [0, 50], "random_probabilities": [0.5, 0.25], "points": ["default"]}})
+    roots = frontier_roots(cfg, study_points(cfg))
+    by_pct = {pct: c["experiment"] for _, pct, c in roots.values()}
+    assert sorted(by_pct) == [0, 50, 75]
+    assert control_methods({"experiment": by_pct[50]}) == ["distance", "random_p50"]
+    assert control_methods({"experiment": by_pct[0]}) == ["distance"]
+    assert by_pct[75]["methods"] == [] and control_methods({"experiment": by_pct[75]}) == ["random_p25"]
+
+
+def test_validation_names_the_control_keys():
+    with pytest.raises(ConfigError, match=r"experiment\.controls\[0\]"):
+        validate({"experiment": {"controls": ["nearest"]}})
+    with pytest.raises(ConfigError, match=r"experiment\.random_probabilities\[0\]"):
+        validate({"experiment": {"random_probabilities": [1.5]}})
+    with pytest.raises(ConfigError, match=r"experiment\.custom_methods\.mine: cannot import 'no_such_module:f'"):
+        validate({"experiment": {"custom_methods": {"mine": "no_such_module:f"}}})
+    with pytest.raises(ConfigError, match=r"experiment\.custom_methods\.mine: cannot import 'math:no_such'"):
+        validate({"experiment": {"custom_methods": {"mine": "math:no_such"}}})
+    with pytest.raises(ConfigError, match=r"experiment\.custom_methods\.distance: the name is taken"):
+        validate({"experiment": {"custom_methods": {"distance": "math:sqrt"}}})
+    with pytest.raises(ConfigError, match=r"experiment\.custom_methods\.mine: 'math:pi' is not callable"):
+        validate({"experiment": {"custom_methods": {"mine": "math:pi"}}})
+    with pytest.raises(ConfigError, match=r"frontier\.random_probabilities\[0\]"):
+        validate({"frontier": {"random_probabilities": [-0.1]}})
+
+
+def curve(method, loads, errors, half_width):
+    return pd.DataFrame({
+        "method": method, "percentile": np.arange(len(loads), dtype=float), "attempted_mean": loads,
+        "rmse_change_pct": errors, "rmse_change_ci_low": np.asarray(errors) - half_width,
+        "rmse_change_ci_high": np.asarray(errors) + half_width,
+    })
+
+
+def test_equal_load_comparison_interpolates_the_utility_at_the_controls_loads():
+    utility = curve("reward", [10.0, 30.0], [20.0, 0.0], 1.0)  # error 10 at load 20
+    cases = {  # control error at loads 20 and 40 (40 is outside reward's range and ignored)
+        controls.BELOW: [15.0, -50.0],
+        controls.NOT_BELOW: [5.0, 50.0],
+        controls.UNTOLD: [11.0, -50.0],
+    }
+    for statement, errors in cases.items():
+        table = pd.concat([utility, curve("distance", [20.0, 40.0], errors, 1.0)])
+        row = controls.compare(table, "reward", "distance")
+        assert row["statement"] == statement and row["n_loads"] == 1 and row["load_from"] == 20.0
+        assert row["difference"] == pytest.approx(errors[0] - 10.0)
+    mixed = pd.concat([curve("reward", [10.0, 30.0], [20.0, 0.0], 0.5), curve("distance", [12.0, 28.0], [0.0, 10.0], 0.5)])
+    assert controls.compare(mixed, "reward", "distance")["statement"] == controls.MIXED
+    apart = pd.concat([utility, curve("distance", [50.0, 60.0], [0.0, 0.0], 1.0)])
+    assert controls.compare(apart, "reward", "distance")["n_loads"] == 0
+
+
+def test_frontier_claims_one_per_utility_method_and_reading_with_no_paper_value():
+    table = pd.concat([curve("reward", [10.0, 30.0], [20.0, 0.0], 1.0), curve("action", [10.0, 30.0], [20.0, 0.0], 1.0),
+                       curve("distance", [20.0], [15.0], 1.0), curve("random", [20.0], [5.0], 1.0)])
+    table["rmse_mean_change_pct"] = table["rmse_change_pct"] + 10  # a second reading
+    table["rmse_mean_change_ci_low"], table["rmse_mean_change_ci_high"] = table["rmse_change_ci_low"] + 10, table["rmse_change_ci_high"] + 10
+    claims = controls.frontier_claims("default", table)
+    assert sorted(claims["claim"]) == sorted([
+        "beats_distance_equal_load_action", "beats_distance_equal_load_reward",
+        "beats_distance_equal_load_action_rmse_mean", "beats_distance_equal_load_reward_rmse_mean"])
+    assert set(claims["verdict"]) == {"direction holds"} and claims["paper_value"].isna().all()
+    text = controls.control_text(table, 120)
+    assert text.count("\n") == 2 * 2 * 2 and "Random" in text and "Distance-only" in text
+    assert math.isnan(controls.compare(table, "reward", "nothing")["difference"])
