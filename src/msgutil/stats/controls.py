@@ -114,7 +114,7 @@ def statement_text(row: dict, max_load: float) -> str:
     m, c, reading = _name(row["method"]), _name(row["control"]), READINGS.get(row["error"], row["error"])
     if row["n_loads"] == 0:
         return f"- {m} vs {c} ({reading}): no common load range, cannot be told."
-    where = f"at {row['n_loads']} {c} loads in {row['load_from']:.1f}-{row['load_to']:.1f} of {max_load:g}"
+    where = f"at {row['n_loads']} load(s) of {c}'s curve in {row['load_from']:.1f}-{row['load_to']:.1f} of {max_load:g}"
     said = {
         BELOW: f"{m}'s curve lies **below** {c}'s (lower error at equal load, CIs apart at {row['n_below']})",
         NOT_BELOW: f"{m}'s curve does **not** lie below {c}'s (higher error, CIs apart at {row['n_above']})",

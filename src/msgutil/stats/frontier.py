@@ -132,7 +132,8 @@ def dominance_text(table: pd.DataFrame, max_load: float) -> str:
         return ("No swept method has a lower RMSE change than another at equal load with "
                 "non-overlapping 95% CIs anywhere on their common load range.\n")
     lines = [
-        f"- {DISPLAY_NAMES[d['better']]} has a lower RMSE change than {DISPLAY_NAMES[d['worse']]} at loads "
+        f"- {DISPLAY_NAMES.get(d['better'], d['better'])} has a lower RMSE change than "
+        f"{DISPLAY_NAMES.get(d['worse'], d['worse'])} at loads "
         f"{d['load_from']:.1f}-{d['load_to']:.1f} of {max_load:g} attempted transmissions (CIs apart)."
         for d in found
     ]

@@ -1,0 +1,89 @@
+"""A user's own method from outside the package (tests/outside_utility.py, on PYTHONPATH),
+named in config only, through the tiny pipeline and its frontier end to end (docs/extending.md)."""
+
+import os
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+from msgutil.config import ConfigError, validate
+from msgutil.numerics import snap
+from test_pipeline import SMALL, SMALL_OUT, snakemake, workdir
+
+pytestmark = pytest.mark.pipeline
+
+HERE = Path(__file__).resolve().parent
+STUDY_OUT = f"{SMALL_OUT}/study"
+OVERRIDES = {
+    "experiment": {"custom_methods": {"closeness": "outside_utility:closeness"}, "random_probabilities": [0.5]},
+    "study": {"match": None, "points": {"fixed_thresholds": None}},
+    "frontier": {"percentiles": [0, 50], "random_probabilities": [1.0, 0.5], "points": ["default"]},
+}
+
+
+@pytest.fixture(scope="module")
+def extended(tmp_path_factory):
+    cwd = workdir(tmp_path_factory.mktemp("extension"))
+    (cwd / "mine.yaml").write_text(yaml.safe_dump(OVERRIDES))
+    before = os.environ.get("PYTHONPATH")
+    os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(HERE), before]))  # the user's module
+    try:
+        snakemake(cwd, "all", "frontier", "--cores", "2", "--quiet", *SMALL, "config/small_study.yaml", "mine.yaml")
+    finally:
+        if before is None:
+            del os.environ["PYTHONPATH"]
+        else:
+            os.environ["PYTHONPATH"] = before
+    return cwd
+
+
+def test_the_outside_method_is_calibrated_simulated_and_tabled_like_a_control(extended):
+    root = extended / SMALL_OUT
+    thresholds = yaml.safe_load((root / "calibration/thresholds.yaml").read_text())
+    assert thresholds["controls"] == ["distance", "closeness"] and thresholds["closeness"] > 0
+    assert snap(thresholds["raw"]["closeness"]) == thresholds["closeness"]
+    cell = yaml.safe_load((root / "cells/extrema/closeness/no_handshake/seed0.json").read_text())
+    assert cell["method"] == "closeness" and cell["threshold"] == thresholds["closeness"]
+    assert not (root / "cells/extrema/closeness/handshake").exists()
+    controls = pd.read_csv(root / "tables/controls_ci.csv")
+    assert set(controls["method"]) == {"Distance-only", "random_p50", "closeness"}
+    assert len(pd.read_csv(root / "tables/comms.csv")) == 5  # Table I keeps the paper's five rows
+
+
+def test_the_outside_method_gets_a_frontier_curve_and_a_claim(extended):
+    point = extended / STUDY_OUT / "default"
+    table = pd.read_csv(point / "tables/frontier.csv")
+    assert sorted(table.loc[table["method"] == "closeness", "percentile"]) == [0, 50]
+    assert sorted(table.loc[table["method"] == "random", "threshold"]) == [0.0, 0.5]
+    claims = pd.read_csv(point / "stats/frontier_claims.csv")
+    assert "beats_distance_equal_load_closeness" in set(claims["claim"])
+    text = (extended / SMALL_OUT / "environments.md").read_text()
+    assert "closeness vs Distance-only" in text or "closeness's curve" in text
+
+
+def test_a_method_that_cannot_be_imported_fails_before_any_job_naming_the_key(tmp_path):
+    cwd = workdir(tmp_path)
+    (cwd / "bad.yaml").write_text(yaml.safe_dump({"experiment": {"custom_methods": {"mine": "not_a_module:u"}}}))
+    result = snakemake(cwd, "-n", "--cores", "1", *SMALL, "bad.yaml", check=False)
+    assert result.returncode != 0
+    assert "config key experiment.custom_methods.mine: cannot import 'not_a_module:u'" in result.stdout + result.stderr
+    assert not (cwd / SMALL_OUT).exists()
+
+
+def test_a_class_is_instantiated_and_its_declarations_read():
+    import sys
+
+    sys.path.insert(0, str(HERE))
+    try:
+        from msgutil.sim.controls import load_method, reads_beliefs, weighted
+
+        method = load_method("outside_utility:Novelty")
+        assert callable(method) and not reads_beliefs(method) and not weighted(method)
+        assert validate({"experiment": {"custom_methods": {"n": "outside_utility:Novelty"}}})
+        assert reads_beliefs(lambda *a: 0.0)  # undeclared: it may read M^j (not shareable)
+    finally:
+        sys.path.remove(str(HERE))
+    with pytest.raises(ConfigError, match="is its module on PYTHONPATH"):
+        validate({"experiment": {"custom_methods": {"n": "outside_utility_missing:Novelty"}}})
