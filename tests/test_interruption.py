@@ -31,7 +31,7 @@ STEMS = [c.stem for c in cells(config_mod.load(ROOT / "config/config.yaml", ROOT
 CELL_FILES = [f"cells/{stem}{ext}" for stem in STEMS for ext in (".json", ".steps.csv")]
 UPSTREAM = ["scene", "field", "calibration"]
 KILL_AFTER_CELLS = 12  # signal the run once this many cells are done (of len(STEMS))
-BATCH = 6  # cells per batched job: 54 cells in 9 jobs
+BATCH = 6  # cells per batched job: 78 cells (54 of the paper's methods, 24 of the controls) in 13 jobs
 
 pytestmark = pytest.mark.pipeline
 

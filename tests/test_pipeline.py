@@ -68,10 +68,12 @@ def simulate_jobs(counts: dict[str, int]) -> int:
 def test_default_dry_run_plans_every_cell_in_batches(tmp_path):
     result = snakemake(workdir(tmp_path), "-n", "--cores", "2")
     counts = planned_jobs(result)
-    # 3 sets x 5 seeds x (4 methods x 2 handshake arms + Never once) = 135 cells, 100 per job
+    # 3 sets x 5 seeds x (4 methods x 2 handshake arms + Never once + 4 controls without
+    # handshake: distance, random_p25, random_p50, random_p75) = 195 cells, 100 per job
     assert simulate_jobs(counts) == 2
     planned_cells = {word.rstrip(",") for word in result.stdout.split() if word.endswith((".json", ".json,"))}
-    assert len({c for c in planned_cells if c.startswith("results/cells/")}) == 3 * 5 * 9
+    assert len({c for c in planned_cells if c.startswith("results/cells/")}) == 3 * 5 * 13
+    assert len({c for c in planned_cells if "/random_p" in c or "/distance/" in c}) == 3 * 5 * 4
     for rule in ("scene", "field", "fit_gp", "calibrate", "collect", "table", "stats", "replication_report"):
         assert counts[rule] == 1
 

@@ -28,10 +28,8 @@ def load_config(*paths, overrides: dict | None = None) -> dict:
     merged on top, validated (ConfigError names a bad key)."""
     from msgutil import config
 
-    merged: dict = {}
-    for path in paths or (config.DEFAULT_CONFIG,):
-        merged = config.deep_merge(merged, config.load(path))
-    return config.validate(config.deep_merge(merged, overrides or {}))
+    loaded = config.load(*(paths or (config.DEFAULT_CONFIG,)))  # files merged raw, then validated
+    return config.validate(config.deep_merge(loaded, overrides or {})) if overrides else loaded
 
 
 def build_field(config: dict, raster=None, workdir=None):
