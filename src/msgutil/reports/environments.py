@@ -43,6 +43,10 @@ CONTROLS_INTRO = (
 )
 
 
+CLAIMS_INTRO = ("Claims (no paper value; estimate: distance-only's error minus the method's at equal load, pp; "
+                "its interval: the same mean of the CI gaps, not a 95% CI):")
+
+
 def environments_markdown(environments: dict, reported: dict, max_load: float) -> str:
     """results/environments.md: a section per environment (the synthetic default and the real
     scenes) with Table I and its CIs beside the paper's, every claim's verdict and, where one
@@ -66,5 +70,9 @@ def environments_markdown(environments: dict, reported: dict, max_load: float) -
             lines += [f"### {title}: load-accuracy frontier", "", fr.dominance_text(env["frontier"], max_load)]
             lines += [f"### {title}: the utilities against the controls (equal load)", "", CONTROLS_INTRO,
                       controls.control_text(env["frontier"], max_load)]
+            found = controls.frontier_claims(env["point"], env["frontier"])
+            if not found.empty:
+                lines += [CLAIMS_INTRO, ""]
+                lines += _claims_table(found) + [""]
             lines += _frontier_table(env["frontier"]) + [""]
     return "\n".join(lines).rstrip("\n") + "\n"
