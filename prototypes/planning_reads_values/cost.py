@@ -24,10 +24,10 @@ import statistics
 import subprocess
 import time
 
+import common  # first: pins BLAS to one thread before numpy loads (compute.blas_threads: 1)
 import numpy as np
 from pyinstrument import Profiler
 
-import common
 import readings
 from msgutil.mission import run_mission
 from msgutil.objective import Objective
@@ -60,9 +60,10 @@ class Cap(Exception):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--r1-cap", type=float, default=240.0)
     ap.add_argument("--r1-samples", type=int, default=24)
+    ap.add_argument("--skip-r1", action="store_true", help="today and R2 only, to out/cost_fast.json")
     args = ap.parse_args()
     cfg, fld, spec, hypers = common.setup()
     hyper = hypers["fit"]
@@ -74,27 +75,36 @@ def main():
     common.OUT.mkdir(exist_ok=True)
 
     def run(reading, **extra):
-        th = common.thresholds(reading, "fit", fld, spec, hyper, cfg)
+        # R1's own thresholds would need 9 recorded Always missions under R1 (far longer than
+        # the cap): R1's Action cell uses today's T_rw (it sends every message either way here)
+        th = common.thresholds("today" if reading == "r1" else reading, "fit", fld, spec, hyper, cfg)
         kwargs = common.reading_kwargs(reading, fld, hyper, cfg, extra.pop("fit_log", None))
         kwargs.update(extra)
         return run_mission(fld, hyper, spec, METHOD, quantiles, SEED, threshold=threshold_for(METHOD, th), **kwargs)
 
     for reading in ("today", "r2"):
         run(reading)  # warm-up (thresholds cached, imports)
-        times = []
+        times, cpu = [], []
         for _ in range(args.repeats):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             res = run(reading)
             times.append(time.perf_counter() - t0)
+            cpu.append(time.process_time() - c0)
         prof = Profiler(interval=0.001)
         prof.start()
         run(reading)
         prof.stop()
         (common.OUT / f"profile_{reading}.txt").write_text(prof.output_text(unicode=False, color=False, show_all=False))
-        out[reading] = {"seconds": times, "median_s": statistics.median(times), "attempted": res.summary["attempted"],
+        out[reading] = {"seconds": times, "median_s": statistics.median(times), "cpu_seconds": cpu,
+                        "median_cpu_s": statistics.median(cpu), "attempted": res.summary["attempted"],
                         "rmse": res.summary["rmse"]}
         print(reading, out[reading], flush=True)
     out["r2_over_today"] = out["r2"]["median_s"] / out["today"]["median_s"]
+    out["r2_over_today_cpu"] = out["r2"]["median_cpu_s"] / out["today"]["median_cpu_s"]
+    if args.skip_r1:
+        out["loadavg_end"] = list(map(float, open("/proc/loadavg").read().split()[:3]))
+        (common.OUT / "cost_fast.json").write_text(json.dumps(out, indent=1))
+        return
 
     # R1 (a): count the models an R1 cell would refit (exact planning, today's hyperparameters)
     CountingObjective.seen = {}
@@ -149,7 +159,7 @@ def main():
     elapsed = time.perf_counter() - t0
     prof.stop()
     (common.OUT / "profile_r1_capped.txt").write_text(prof.output_text(unicode=False, color=False, show_all=False))
-    out["r1_capped"] = {"cap_s": args.r1_cap, "elapsed_s": elapsed, "finished": finished,
+    out["r1_capped"] = {"threshold": "today's T_rw (R1 thresholds not calibrated)","cap_s": args.r1_cap, "elapsed_s": elapsed, "finished": finished,
                         "planning_steps_done": len(readings.PLAN_LOG), "refits": len(fit_log),
                         "refit_s": sum(f[1] for f in fit_log), "max_n": max((f[0] for f in fit_log), default=0)}
     print("r1 capped", out["r1_capped"], flush=True)

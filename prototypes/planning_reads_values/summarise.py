@@ -26,12 +26,12 @@ def load():
     return rows
 
 
-def pair_stats(rows, reading, hyper, method):
+def pair_stats(rows, reading, hyper, method, only=None):
     base = {(r["quantile_set"], r["seed"]): r for r in rows
             if r["reading"] == reading and r["hyper"] == hyper and r["method"] == "always"}
     other = {(r["quantile_set"], r["seed"]): r for r in rows
              if r["reading"] == reading and r["hyper"] == hyper and r["method"] == method}
-    keys = sorted(set(base) & set(other))
+    keys = sorted(set(base) & set(other) & (set(base) if only is None else set(only)))
     if not keys:
         return None
     a = np.array([base[k]["rmse"] for k in keys])
@@ -53,12 +53,17 @@ def main():
     lines = ["| reading | hyper | method | pairs (sets x seeds) | median paired % change of RMSE vs Always | "
              "% change of mean RMSE vs Always | pairs with RMSE changed | pairs with paths changed | mean attempted |",
              "|---|---|---|---|---:|---:|---:|---:|---:|"]
-    for reading, hyper in combos:
+    r1_pairs = {h: {(r["quantile_set"], r["seed"]) for r in rows if r["reading"] == "r1" and r["hyper"] == h}
+                for h in ("fit", "l20")}
+    todo = [(reading, hyper, None, reading) for reading, hyper in combos]
+    todo += [("today", h, r1_pairs[h], "today (R1's pairs)") for h in ("fit", "l20") if r1_pairs[h]]
+    todo += [("r2", h, r1_pairs[h], "r2 (R1's pairs)") for h in ("fit", "l20") if r1_pairs[h]]
+    for reading, hyper, only, label in todo:
         for method in ("never", "reward", "action"):
-            s = pair_stats(rows, reading, hyper, method)
-            if s is None:
+            s = pair_stats(rows, reading, hyper, method, only)
+            if s is None or (only is not None and method != "never"):
                 continue
-            lines.append(f"| {reading} | {hyper} | {method} | {s['pairs']} ({len(s['sets'])} x {len(s['seeds'])}) | "
+            lines.append(f"| {label} | {hyper} | {method} | {s['pairs']} ({len(s['sets'])} x {len(s['seeds'])}) | "
                          f"{s['median_pct']:+.1f}% | {s['mean_pct']:+.1f}% | {s['changed']}/{s['pairs']} | "
                          f"{s['paths_changed']}/{s['pairs']} | {s['attempted']:.1f} |")
     lines += ["", "| reading | hyper | robot planning steps (n > 0) | differ from variance-only (same model) | "
