@@ -3,6 +3,8 @@
 1. SampleMeanGP's posterior mean equals a dense solve with prior mean = mean(y).
 2. The general eq. 4 score through this prototype's planner with today's model changes
    no planning choice and gives today's paths and RMSE (d = 0).
+3. (information) Under R2, the size of d / |Q| against the variance term in planning
+   (one Always mission, extrema, seed 0).
 
 python check.py
 """
@@ -42,6 +44,26 @@ def main():
     print(f"today's model, general score: {differ} of {len(readings.PLAN_LOG)} choices differ; "
           f"paths equal {exact['paths'] == base['paths']}; RMSE {exact['rmse']!r} vs {base['rmse']!r}")
     assert differ == 0 and exact["paths"] == base["paths"] and exact["rmse"] == base["rmse"]
+
+    terms = []
+    original = readings.Objective.value
+
+    def logged(self, before, after, rows, cols):
+        d = np.abs(self.se(before) - self.se(after)).sum() / len(self.quantiles)
+        terms.append((d, self.variance_term(before, rows, cols)))
+        return original(self, before, after, rows, cols)
+
+    readings.install()
+    readings.Objective.value = logged
+    try:
+        run_mission(fld, h, spec, "always", quantiles, 0, gp_class=readings.SampleMeanGP)
+    finally:
+        readings.Objective.value = original
+        readings.uninstall()
+    d, v = np.array(terms).T
+    nz = d > 0
+    print(f"R2 planning evaluations: {len(d)}, d > 0 in {nz.sum()}; median d/|Q| {np.median(d):.2e}, "
+          f"median variance term {np.median(v):.2e}, median ratio (d > 0) {np.median(d[nz] / v[nz]):.2e}")
 
 
 if __name__ == "__main__":
