@@ -15,8 +15,8 @@ import common  # first: one BLAS thread
 import numpy as np
 
 import readings
-from msgutil.gp import Lattice
-from msgutil.mission import run_mission
+from msgutil.sim.gp import Lattice
+from msgutil.sim.mission import run_mission
 
 
 def main():

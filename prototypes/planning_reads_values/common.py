@@ -19,12 +19,12 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 sys.path.insert(0, str(HERE))
 
-from msgutil.calibration import pilot_survey, step_utilities, thresholds_from  # noqa: E402
-from msgutil.experiment import read_hyper, read_thresholds  # noqa: E402
-from msgutil.field import Field  # noqa: E402
-from msgutil.gp import Hyper, LatticeGP  # noqa: E402
-from msgutil.mission import MissionSpec, run_mission  # noqa: E402
-from msgutil.utility import THRESHOLD_NAMES  # noqa: E402
+from msgutil.experiment.calibration import pilot_survey, step_utilities, thresholds_from  # noqa: E402
+from msgutil.experiment.cells import read_hyper, read_thresholds  # noqa: E402
+from msgutil.data.field import Field  # noqa: E402
+from msgutil.sim.gp import Hyper, LatticeGP  # noqa: E402
+from msgutil.sim.mission import MissionSpec, run_mission  # noqa: E402
+from msgutil.sim.utility import THRESHOLD_NAMES  # noqa: E402
 
 import readings  # noqa: E402
 

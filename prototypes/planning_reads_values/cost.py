@@ -29,9 +29,9 @@ import numpy as np
 from pyinstrument import Profiler
 
 import readings
-from msgutil.mission import run_mission
-from msgutil.objective import Objective
-from msgutil.utility import threshold_for
+from msgutil.sim.mission import run_mission
+from msgutil.sim.objective import Objective
+from msgutil.sim.utility import threshold_for
 
 SET, SEED, METHOD = "extrema", 0, "action"
 

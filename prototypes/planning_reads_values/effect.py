@@ -16,8 +16,8 @@ import time
 
 import common
 import readings
-from msgutil.utility import threshold_for
-from msgutil.mission import run_mission
+from msgutil.sim.utility import threshold_for
+from msgutil.sim.mission import run_mission
 
 
 def main():

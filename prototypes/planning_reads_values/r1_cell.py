@@ -16,8 +16,8 @@ import common  # first: one BLAS thread
 from pyinstrument import Profiler
 
 import readings
-from msgutil.mission import run_mission
-from msgutil.utility import threshold_for
+from msgutil.sim.mission import run_mission
+from msgutil.sim.utility import threshold_for
 
 
 def main():

@@ -8,15 +8,15 @@ mission, GP, objective, fit and calibration functions, and swaps in
   prototyped). The empty model keeps the mission's prior mean.
 * R1 ``RefitObjective``: an Objective that, for every model it evaluates, refits
   (length scale, signal variance, GLS constant mean) by maximum marginal likelihood on
-  that model's data with ``msgutil.calibration.fit_hyper`` (the package's pilot fit,
+  that model's data with ``msgutil.experiment.calibration.fit_hyper`` (the package's pilot fit,
   started from the mission's hyperparameters, noise fixed) and computes se and the
   variance term on the refitted posterior (what scikit-learn's ``fit`` does by default:
   refit at every fit). The empty model keeps the mission's hyperparameters.
 
 Under both, planning evaluates the general eq. 4 score with Y = mu(X) of the model as
 the reading sees it (``exact_scores``), installed by ``install``: it replaces
-``msgutil.planner.planning_scores`` (used by the robots' own planning and by Action's
-prediction of a teammate's move) and wraps ``msgutil.mission.plan`` to log, for every
+``msgutil.sim.planner.planning_scores`` (used by the robots' own planning and by Action's
+prediction of a teammate's move) and wraps ``msgutil.sim.mission.plan`` to log, for every
 robot planning step, whether the tied-best set differs from variance-only planning.
 The final aggregate estimate (eq. 11) is today's in both (see README).
 """
@@ -28,11 +28,11 @@ import weakref
 import numpy as np
 from scipy.linalg import cholesky, LinAlgError, solve_triangular
 
-import msgutil.mission as mission_mod
-import msgutil.planner as planner_mod
-from msgutil.calibration import fit_hyper
-from msgutil.gp import Hyper, Lattice, LatticeGP, NumericalError, Scatter
-from msgutil.objective import Objective
+import msgutil.sim.mission as mission_mod
+import msgutil.sim.planner as planner_mod
+from msgutil.experiment.calibration import fit_hyper
+from msgutil.sim.gp import Hyper, Lattice, LatticeGP, NumericalError, Scatter
+from msgutil.sim.objective import Objective
 
 ORIGINAL_PLANNING_SCORES = planner_mod.planning_scores
 ORIGINAL_PLAN = mission_mod.plan
@@ -180,7 +180,7 @@ PLAN_LOG: list = []  # one dict per robot planning step: n, differs (vs variance
 
 
 def logging_plan(gp, cell, grid, objective, tie_rtol, rng):
-    """msgutil.planner.plan (same tie rule, same tie stream) under the general eq. 4 score,
+    """msgutil.sim.planner.plan (same tie rule, same tie stream) under the general eq. 4 score,
     logging whether the tied-best set differs from variance-only planning on the same
     model ("differs") and from today's variance term with the mission's hyperparameters
     ("differs_today"; the same as "differs" except under R1)."""
