@@ -11,10 +11,10 @@ from conftest import SIM_HYPER, make_field
 
 from msgutil import config, files
 from msgutil.stats import analysis
-from msgutil.experiment import cells as experiment
+from msgutil.experiment import cells as experiment, collect
 from msgutil.sim import objective
 from msgutil.stages import data as pipeline
-from msgutil.stats.analysis import CellFileError
+from msgutil.experiment.collect import CellFileError
 from msgutil.sim.gp import Hyper, Lattice, LatticeGP, NumericalError
 from msgutil.sim.mission import MissionSpec, check_counts, run_mission
 from msgutil.sim.utility import decide, expected_utility
@@ -195,12 +195,12 @@ def test_collect_refuses_a_bad_cell_file_naming_it(cell_files, bad):
     edit(json_path, steps_path)
     named = json_path if which == "json" else steps_path
     with pytest.raises(CellFileError, match=message) as info:
-        analysis.collect([j for j, _ in cell_files], [s for _, s in cell_files])
+        collect.collect([j for j, _ in cell_files], [s for _, s in cell_files])
     assert str(info.value).startswith(f"{named}: ")
 
 
 def test_collect_reads_valid_cells(cell_files):
-    cells, steps = analysis.collect([j for j, _ in cell_files], [s for _, s in cell_files])
+    cells, steps = collect.collect([j for j, _ in cell_files], [s for _, s in cell_files])
     assert list(cells["method"]) == ["always", "never"] and list(cells["attempted"]) == [18, 0]
     assert len(steps) == 18 and steps.groupby("method")["attempted"].sum().to_dict() == {"always": 18, "never": 0}
 

@@ -2,7 +2,7 @@
 
 Also the file formats that connect the pipeline's stages: calibrated GP
 hyperparameters and thresholds (YAML) and one JSON summary plus one CSV step
-log per cell (``msgutil.stats.analysis.collect`` gathers them into tables).
+log per cell (``msgutil.experiment.collect.collect`` gathers them into tables).
 """
 
 from __future__ import annotations

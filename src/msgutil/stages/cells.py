@@ -7,15 +7,15 @@ from __future__ import annotations
 
 import pandas as pd
 
-from msgutil.experiment import cells as experiment
+from msgutil.experiment import cells as experiment, collect as cell_files
 from msgutil.files import atomic_path
 from msgutil.numerics import commit
 from msgutil.stats import analysis
 
 
 def collect(json_paths, steps_paths, out_cells, out_steps) -> None:
-    """Collect every cell into Parquet tables (see ``analysis.collect``)."""
-    cells_df, steps_df = analysis.collect(json_paths, steps_paths)
+    """Collect every cell into Parquet tables (see ``msgutil.experiment.collect.collect``)."""
+    cells_df, steps_df = cell_files.collect(json_paths, steps_paths)
     for frame, out in ((cells_df, out_cells), (steps_df, out_steps)):
         with atomic_path(out) as tmp:
             frame.to_parquet(tmp, index=False)
