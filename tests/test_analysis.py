@@ -49,6 +49,24 @@ def test_table_one_hand_computed(tiny):
     never = table.loc["Never"]
     assert never["attempted_median_decrease_pct"] == 100.0
     assert never["rmse_median_increase_pct"] == pytest.approx(75.0)  # +100%, +50%
+    # the text's reading: mean RMSE over the same pairs, (0.09 + 0.25) / 2 = 0.17 against 0.15
+    assert action["rmse_mean_increase_pct"] == pytest.approx(100 * (0.17 / 0.15 - 1))
+    assert never["rmse_mean_increase_pct"] == pytest.approx(100 * (0.25 / 0.15 - 1))
+    assert action["rmse_changed_share_pct"] == never["rmse_changed_share_pct"] == 100.0
+    assert np.isnan(table.loc["Always", "rmse_mean_increase_pct"])
+
+
+def test_mean_change_and_changed_share_by_hand():
+    """Reading (b) is not the mean of the paired changes, and ties count as unchanged."""
+    value, always = np.array([0.1, 0.3, 0.2, np.nan]), np.array([0.1, 0.1, 0.2 + 1e-12, 0.5])
+    # pairs 1-3 (the 4th has no value): means 0.2 and 0.4/3; paired changes 0, +200 %, tie
+    assert analysis.mean_change_pct(value, always[:4]) == pytest.approx(100 * (0.2 / ((0.4 + 1e-12) / 3) - 1))
+    assert np.nanmean(100 * (value - always) / always) == pytest.approx(200 / 3)  # the other, wrong reading
+    pct = 100 * analysis.paired_difference(value, always) / always
+    assert analysis.changed_share_pct(pct) == pytest.approx(100 / 3)
+    assert analysis.mean_change_pct([0.2, 0.1], [0.1, 0.2]) == 0.0  # equal means: exactly no change
+    rows = np.array([[0.1, 0.2], [0.3, 0.3]])
+    assert analysis.mean_change_pct(rows, np.full((2, 2), 0.2), axis=1).tolist() == pytest.approx([-25.0, 50.0])
 
 
 def test_always_row_is_full_load_with_no_change():
@@ -180,13 +198,13 @@ def test_write_table_formats_and_is_byte_identical(tiny, tmp_path):
     csv, md, tex = (b.decode() for b in outputs[0])
     lines = csv.splitlines()
     assert lines[0] == "method," + ",".join(analysis.TABLE_COLUMNS)
-    assert lines[1] == "Action,75.0000,21.2132,37.5000,32.5000,17.6777,37.5000,7.5000"
+    assert lines[1] == "Action,75.0000,21.2132,37.5000,32.5000,17.6777,37.5000,7.5000,13.3333,100.0000"
     assert lines[2].startswith("Always,120.0000,0.0000,,")
     assert pd.read_csv(tmp_path / "one.csv", index_col="method").round(4).equals(table.round(4))
-    assert "| Action | (75.0, 21.21) | 37.5% | (32.5, 17.68) | 37.5% | 7.5% |" in md
-    assert "\\begin{tabular}{c||cc|cc|c}" in tex
-    assert "Action & (75.0, 21.21) & 37.5\\% & (32.5, 17.68) & 37.5\\% & 7.5\\% \\\\" in tex
-    assert "Always & (120.0, 0.0) & -- & (50.0, 14.14) & -- & -- \\\\" in tex
+    assert "| Action | (75.0, 21.21) | 37.5% | (32.5, 17.68) | 37.5% | 7.5% | 13.33% |" in md
+    assert "\\begin{tabular}{c||cc|cc|c|c}" in tex
+    assert "Action & (75.0, 21.21) & 37.5\\% & (32.5, 17.68) & 37.5\\% & 7.5\\% & 13.33\\% \\\\" in tex
+    assert "Always & (120.0, 0.0) & -- & (50.0, 14.14) & -- & -- & -- \\\\" in tex
 
 
 def test_step_series_hand_computed():

@@ -63,7 +63,7 @@ def test_estimates_equal_table_one(random_cells):
 def test_identical_seeds_give_zero_width_intervals():
     ci = inference.table_one_ci(make_cells(range(5)), 500, 1)
     defined = ci.dropna(subset=["estimate"])
-    assert len(defined) == 35 - 3  # Always's three changes are undefined
+    assert len(defined) == 5 * 9 - 5  # Always's five changes (three medians, the mean RMSE, the share) are undefined
     np.testing.assert_array_equal(defined["ci_low"], defined["estimate"])
     np.testing.assert_array_equal(defined["ci_high"], defined["estimate"])
     assert ci.loc[ci["method"] == "Always", ["ci_low", "ci_high"]].iloc[0].tolist() == [120.0, 120.0]
@@ -197,4 +197,4 @@ def test_table_ci_markdown_renders_value_and_interval(random_cells):
     assert len(lines) == 2 + 5
     action = ci[(ci["method"] == "Action") & (ci["entry"] == "attempted_mean")].iloc[0]
     assert f"{action['estimate']:.2f} [{action['ci_low']:.2f}, {action['ci_high']:.2f}]" in lines[2]
-    assert lines[3].count("--") == 3  # Always's undefined changes
+    assert lines[3].count("--") == 5  # Always's undefined changes

@@ -23,14 +23,16 @@ def _claims_table(rows: pd.DataFrame) -> list[str]:
 
 
 def _frontier_table(table: pd.DataFrame) -> list[str]:
-    """The frontier's rows as a Markdown table: load and error, each with its CI."""
-    lines = ["| Method | Percentile | T | Attempted [95% CI] | RMSE change % [95% CI] |", "|:---|---:|---:|---:|---:|"]
+    """The frontier's rows as a Markdown table: load and error under both RMSE readings, each with its CI."""
+    lines = ["| Method | Percentile | T | Attempted [95% CI] | Median RMSE change % [95% CI] "
+             "| Mean RMSE change % [95% CI] |", "|:---|---:|---:|---:|---:|---:|"]
     for r in table.itertuples(index=False):
         pct = "" if math.isnan(r.percentile) else f"{r.percentile:g}"
         lines.append(
             f"| {r.method} | {pct} | {format_number(r.threshold, '.3g')} | "
             f"{r.attempted_mean:.1f} [{r.attempted_ci_low:.1f}, {r.attempted_ci_high:.1f}] | "
-            f"{r.rmse_change_pct:.3g} [{r.rmse_change_ci_low:.3g}, {r.rmse_change_ci_high:.3g}] |"
+            f"{r.rmse_change_pct:.3g} [{r.rmse_change_ci_low:.3g}, {r.rmse_change_ci_high:.3g}] | "
+            f"{r.rmse_mean_change_pct:.3g} [{r.rmse_mean_change_ci_low:.3g}, {r.rmse_mean_change_ci_high:.3g}] |"
         )
     return lines
 

@@ -29,6 +29,7 @@ from msgutil.stats.analysis import (
     method_order,
     percent_change_vs_always,
 )
+from msgutil.stats.frontier import ERROR_COLUMNS
 
 matplotlib.use("Agg")
 
@@ -303,27 +304,33 @@ def threshold_histogram(utilities: dict, thresholds: dict, stem) -> tuple[Path, 
         return _save(fig, stem)
 
 
+FRONTIER_LABELS = {  # RMSE reading (stats.frontier.ERROR_COLUMNS) -> its axis label
+    "median": "Median of paired RMSE changes vs Always (%)",
+    "mean": "Change of the mean RMSE vs Always (%)",
+}
+
+
 def frontier(table: pd.DataFrame, stem) -> tuple[Path, Path]:
-    """Attempted load (x) against median RMSE change vs Always (y): one line per swept
-    method through its percentiles with 95% CI bars on both axes, Always and Never as points."""
+    """Attempted load (x) against the RMSE change vs Always (y), one panel per RMSE reading:
+    one line per swept method through its percentiles with 95% CI bars on both axes, Always
+    and Never as points."""
     with matplotlib.rc_context(STYLE):
-        fig = _figure(figsize=(6.4, 4.4))
-        ax = fig.subplots()
-        for method in method_order(table["method"]):
-            rows = table[table["method"] == method].sort_values("attempted_mean")
-            x, y = rows["attempted_mean"], rows["rmse_change_pct"]
-            xerr = [x - rows["attempted_ci_low"], rows["attempted_ci_high"] - x]
-            yerr = [y - rows["rmse_change_ci_low"], rows["rmse_change_ci_high"] - y]
-            swept = rows["percentile"].notna().any()
-            ax.errorbar(x, y, xerr=xerr, yerr=yerr, color=_colour(method), marker="o" if swept else "s",
-                        ms=4 if swept else 7, lw=1.5 if swept else 0, elinewidth=0.8, capsize=2,
-                        label=DISPLAY_NAMES.get(method, method))
-            if swept:
-                ax.fill_between(x, rows["rmse_change_ci_low"], rows["rmse_change_ci_high"],
-                                color=_colour(method), alpha=0.15, lw=0)
-        ax.axhline(0, color="0.3", lw=0.8)
-        ax.set_xlabel("Attempted transmissions per mission (network load)")
-        ax.set_ylabel("Median RMSE change vs Always (%)")
+        fig = _figure(figsize=(11.0, 4.4))
+        for ax, (reading, (column, low, high)) in zip(fig.subplots(1, 2), ERROR_COLUMNS.items()):
+            for method in method_order(table["method"]):
+                rows = table[table["method"] == method].sort_values("attempted_mean")
+                x, y = rows["attempted_mean"], rows[column]
+                xerr = [x - rows["attempted_ci_low"], rows["attempted_ci_high"] - x]
+                yerr = [y - rows[low], rows[high] - y]
+                swept = rows["percentile"].notna().any()
+                ax.errorbar(x, y, xerr=xerr, yerr=yerr, color=_colour(method), marker="o" if swept else "s",
+                            ms=4 if swept else 7, lw=1.5 if swept else 0, elinewidth=0.8, capsize=2,
+                            label=DISPLAY_NAMES.get(method, method))
+                if swept:
+                    ax.fill_between(x, rows[low], rows[high], color=_colour(method), alpha=0.15, lw=0)
+            ax.axhline(0, color="0.3", lw=0.8)
+            ax.set_xlabel("Attempted transmissions per mission (network load)")
+            ax.set_ylabel(FRONTIER_LABELS[reading])
         ax.legend(frameon=True, fontsize="small")
         return _save(fig, stem)
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import json
 import math
+import warnings
 
 import numpy as np
 import pandas as pd
@@ -44,7 +45,12 @@ TABLE_COLUMNS = [
     "successful_sd",
     "successful_median_decrease_pct",
     "rmse_median_increase_pct",
+    "rmse_mean_increase_pct",
+    "rmse_changed_share_pct",
 ]
+# The two readings of the paper's RMSE comparison (docs/interpretations.md, "Table I"):
+# Table I's "median" (of the paired % changes) and the text's "mean" (% change of the mean RMSE).
+RMSE_READINGS = {"median": "rmse_median_increase_pct", "mean": "rmse_mean_increase_pct"}
 ZERO_METHODS = ("wilcox", "zsplit")
 HEADLINE_ZERO_METHOD = "wilcox"
 # Units (msgutil.numerics.UNITS) of the handshake statistics' JSON keys; other keys are RMSE differences.
@@ -96,14 +102,44 @@ def percent_change_vs_always(
     return _sort_by_method(pairs, PAIR_KEYS)
 
 
+def rmse_pairs(cells: pd.DataFrame) -> pd.DataFrame:
+    """``percent_change_vs_always`` of the RMSE, only the pairs with a defined change."""
+    pairs = percent_change_vs_always(cells, "rmse")
+    return pairs[np.isfinite(pairs["pct_change"].to_numpy(dtype=float))]
+
+
+def mean_change_pct(value, always, axis=None):
+    """100 (mean(value) / mean(always) - 1) over the finite pairs of ``value`` and ``always``
+    (same shape), along ``axis``; a tie of the two means (``numerics.paired_difference``) is 0."""
+    value, always = np.asarray(value, dtype=float), np.asarray(always, dtype=float)
+    paired = np.isfinite(value) & np.isfinite(always)
+    value, always = np.where(paired, value, np.nan), np.where(paired, always, np.nan)
+    with warnings.catch_warnings(), np.errstate(divide="ignore", invalid="ignore"):
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN resamples give NaN
+        mean_value, mean_always = np.nanmean(value, axis=axis), np.nanmean(always, axis=axis)
+        return 100.0 * paired_difference(mean_value, mean_always) / mean_always
+
+
+def changed_share_pct(pct_change, axis=None):
+    """Percentage of the finite ``pct_change`` values that are not 0 (ties are 0), along ``axis``."""
+    pct_change = np.asarray(pct_change, dtype=float)
+    changed = np.where(np.isfinite(pct_change), (pct_change != 0).astype(float), np.nan)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return 100.0 * np.nanmean(changed, axis=axis)
+
+
 def table_one(cells: pd.DataFrame) -> pd.DataFrame:
     """The paper's Table I from the no-handshake cells.
 
     Index ``method`` (display names, paper order, only methods present); columns
     ``TABLE_COLUMNS``. Mean and sample sd (ddof=1) are over all (set, seed) cells
     of a method; each ``*_median_*_pct`` is the median over (set, seed) pairs of the
-    per-pair percent change against Always (NaN changes skipped). Always's change
-    columns are NaN (the paper prints "--").
+    per-pair percent change against Always (NaN changes skipped);
+    ``rmse_mean_increase_pct`` is the percent change of the method's mean RMSE against
+    Always's over the same pairs (``mean_change_pct``) and ``rmse_changed_share_pct`` the
+    percentage of those pairs whose RMSE changed at all (``changed_share_pct``). Always's
+    change columns are NaN (the paper prints "--").
     """
     base = no_handshake(cells)
     order = method_order(base["method"])
@@ -120,6 +156,10 @@ def table_one(cells: pd.DataFrame) -> pd.DataFrame:
     for name, (col, decrease) in changes.items():
         medians = percent_change_vs_always(base, col, decrease).groupby("method")["pct_change"].median()
         table[name] = medians.reindex(order).astype(float)
+    pairs = rmse_pairs(base)
+    for method, rows in pairs.groupby("method"):
+        table.loc[method, "rmse_mean_increase_pct"] = mean_change_pct(rows["value"], rows["always"])
+        table.loc[method, "rmse_changed_share_pct"] = changed_share_pct(rows["pct_change"])
     table.index = pd.Index([DISPLAY_NAMES.get(m, m) for m in order], name="method")
     return table
 
@@ -130,7 +170,8 @@ def _paper_number(x: float) -> str:
 
 
 def format_table_cells(table: pd.DataFrame, percent: str = "%") -> pd.DataFrame:
-    """Table I as display strings in the paper's five columns; NaN shows as ``--``.
+    """Table I as display strings in the paper's five columns, then the text's mean RMSE
+    reading beside them; NaN shows as ``--``.
 
     ``percent`` is the percent sign to append (``"\\%"`` for LaTeX).
     """
@@ -150,6 +191,7 @@ def format_table_cells(table: pd.DataFrame, percent: str = "%") -> pd.DataFrame:
     out["Successful (μ, σ)"] = [pair(m, s) for m, s in zip(table["successful_mean"], table["successful_sd"])]
     out["Median Decrease (successful)"] = table["successful_median_decrease_pct"].map(pct)
     out["Median RMSE Increase"] = table["rmse_median_increase_pct"].map(pct)
+    out["Mean RMSE Increase"] = table["rmse_mean_increase_pct"].map(pct)  # the text's reading, beside
     return out
 
 
@@ -164,14 +206,15 @@ def table_markdown(table: pd.DataFrame) -> str:
 
 
 def table_latex(table: pd.DataFrame) -> str:
-    """Table I as a LaTeX ``tabular`` with the paper's layout (``c||cc|cc|c``)."""
+    """Table I as a LaTeX ``tabular`` with the paper's layout (``c||cc|cc|c``) and the
+    mean RMSE reading in a column of its own (``|c``)."""
     cells = format_table_cells(table, percent="\\%")
     lines = [
-        "\\begin{tabular}{c||cc|cc|c}",
+        "\\begin{tabular}{c||cc|cc|c|c}",
         "  \\textit{Method} & \\textit{Attempted} & \\textit{Median} & \\textit{Successful}"
-        " & \\textit{Median} & \\textit{Median} \\\\",
+        " & \\textit{Median} & \\textit{Median} & \\textit{Mean} \\\\",
         "   & \\textit{($\\mu, \\sigma$)} & \\textit{Decrease} & \\textit{($\\mu, \\sigma$)}"
-        " & \\textit{Decrease} & \\textit{RMSE Increase} \\\\",
+        " & \\textit{Decrease} & \\textit{RMSE Increase} & \\textit{RMSE Increase} \\\\",
         "  \\hline",
     ]
     for method, row in cells.iterrows():

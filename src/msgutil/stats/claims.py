@@ -211,14 +211,20 @@ def evaluate_claims(reported: dict, table: pd.DataFrame, stats: dict, context: d
 
 
 def reported_table(reported: dict) -> pd.DataFrame:
-    """The paper's Table I from ``reported["table_one"]``, shaped like ``table_one`` output."""
+    """The paper's Table I from ``reported["table_one"]``, shaped like ``table_one`` output.
+
+    The text's mean RMSE reading carries the table's numbers (the paper prints one number
+    per method; the text calls Action's a mean); the share of changed pairs is not given.
+    """
     rows = reported["table_one"]
-    frame = pd.DataFrame.from_dict(rows, orient="index", columns=TABLE_COLUMNS, dtype=float)
+    frame = pd.DataFrame.from_dict(rows, orient="index", dtype=float).reindex(columns=TABLE_COLUMNS)
+    frame[analysis.RMSE_READINGS["mean"]] = frame[analysis.RMSE_READINGS["median"]]
     frame.index.name = "method"
     return frame
 
-COLUMNS = ["point", "claim", "parent", "description", "unit", "paper_value", "estimate", "ci_low", "ci_high",
-           "p", "p_holm", "verdict", "direction_only_verdict"]
+
+COLUMNS = ["point", "claim", "parent", "description", "reading", "unit", "paper_value", "estimate", "ci_low",
+           "ci_high", "p", "p_holm", "verdict", "direction_only_verdict"]
 
 
 def verdict(estimate: float, low: float, high: float, paper_value: float | None,
@@ -250,6 +256,7 @@ class Part:
     strict: bool = True
     p: float | None = None  # None: the bootstrap p (or none for an exact claim)
     unit: str = "pct"  # committed resolution (numerics.UNITS) of its values
+    reading: str = ""  # the RMSE reading of an error estimand (Reading.name), else ""
 
 
 Entry = Callable[[str, str], np.ndarray]  # (display method, Table I column) -> (B + 2,)
@@ -265,9 +272,32 @@ def _action_successful(e: Entry) -> list[Part]:
                  "transmissions (pp)", e("Action", LOAD) - e("Action", DELIVERED), +1)]
 
 
+@dataclass(frozen=True)
+class Reading:
+    """One reading of the paper's RMSE comparison (``analysis.RMSE_READINGS``)."""
+
+    name: str  # "median" (Table I's) or "mean" (the text's)
+    column: str  # its Table I column
+    suffix: str  # of its claim ids: "" for the table's reading, "_mean" for the text's
+    words: str  # how a description names it
+
+    def part(self, claim: str, description: str, values: np.ndarray, side: int, strict: bool = True) -> Part:
+        """A Part of this reading: claim id with the suffix, description with the reading's words."""
+        note = "" if self.name == "median" else MEAN_READING_NOTE
+        return Part(claim + self.suffix, description.format(rmse=self.words) + note, values, side, strict,
+                    reading=self.name)
+
+
+MEAN_READING_NOTE = "; text's reading (paper value: Table I's number, stated as a mean only for Action)"
+READINGS = (
+    Reading("median", analysis.RMSE_READINGS["median"], "", "median % RMSE increase"),
+    Reading("mean", analysis.RMSE_READINGS["mean"], "_mean", "% change of the mean RMSE"),
+)
+
+
 def _action_rmse(e: Entry) -> list[Part]:
-    return [Part("action_rmse", "Action: median % RMSE increase vs Always (claim: <= 0)",
-                 e("Action", ERROR), -1, strict=False)]
+    return [r.part("action_rmse", "Action: {rmse} vs Always (claim: <= 0)", e("Action", r.column), -1, strict=False)
+            for r in READINGS]
 
 
 def _reward_tradeoff(e: Entry) -> list[Part]:
@@ -275,29 +305,31 @@ def _reward_tradeoff(e: Entry) -> list[Part]:
         Part("reward_tradeoff_load", "Reward's median attempted decrease minus the larger of Action's "
              "and Ego-reward's (pp)", e("Reward", LOAD) - np.maximum(e("Action", LOAD), e("Ego-reward", LOAD)),
              +1),
-        Part("reward_tradeoff_rmse", "Reward's median RMSE increase minus the larger of Action's and "
-             "Ego-reward's (pp)", e("Reward", ERROR) - np.maximum(e("Action", ERROR), e("Ego-reward", ERROR)),
-             +1),
+    ] + [
+        r.part("reward_tradeoff_rmse", "Reward's {rmse} minus the larger of Action's and Ego-reward's (pp)",
+               e("Reward", r.column) - np.maximum(e("Action", r.column), e("Ego-reward", r.column)), +1)
+        for r in READINGS
     ]
 
 
 def _ego_tradeoff(e: Entry) -> list[Part]:
-    return [
-        Part("ego_tradeoff_load", "The smaller of Action's and Reward's median attempted decrease minus "
-             "Ego-reward's (pp)", np.minimum(e("Action", LOAD), e("Reward", LOAD)) - e("Ego-reward", LOAD),
-             +1),
-        Part("ego_tradeoff_rmse", "Ego-reward: median % RMSE increase vs Always", e("Ego-reward", ERROR), +1),
-        Part("ego_tradeoff_below_reward", "Reward's median RMSE increase minus Ego-reward's (pp)",
-             e("Reward", ERROR) - e("Ego-reward", ERROR), +1),
-    ]
+    load = Part("ego_tradeoff_load", "The smaller of Action's and Reward's median attempted decrease minus "
+                "Ego-reward's (pp)", np.minimum(e("Action", LOAD), e("Reward", LOAD)) - e("Ego-reward", LOAD), +1)
+    error = [r.part("ego_tradeoff_rmse", "Ego-reward: {rmse} vs Always", e("Ego-reward", r.column), +1)
+             for r in READINGS]
+    below = [r.part("ego_tradeoff_below_reward", "Reward's {rmse} minus Ego-reward's (pp)",
+                    e("Reward", r.column) - e("Ego-reward", r.column), +1) for r in READINGS]
+    return [load, *error, *below]
 
 
 def _never_rmse(e: Entry) -> list[Part]:
-    largest_other = np.maximum.reduce([e(m, ERROR) for m in PROPOSED])
-    return [
-        Part("never_rmse", "Never: median % RMSE increase vs Always", e("Never", ERROR), +1),
-        Part("never_rmse_largest", "Never's median RMSE increase minus the largest of Action's, "
-             "Ego-reward's and Reward's (pp)", e("Never", ERROR) - largest_other, +1),
+    def largest_other(column):
+        return np.maximum.reduce([e(m, column) for m in PROPOSED])
+
+    return [r.part("never_rmse", "Never: {rmse} vs Always", e("Never", r.column), +1) for r in READINGS] + [
+        r.part("never_rmse_largest", "Never's {rmse} minus the largest of Action's, Ego-reward's and Reward's (pp)",
+               e("Never", r.column) - largest_other(r.column), +1)
+        for r in READINGS
     ]
 
 
@@ -386,7 +418,8 @@ def point_claims(point: str, cells: pd.DataFrame, steps: pd.DataFrame, reported:
         if level != NOT_EVALUABLE and part.side != 0:
             p = part.p if part.p is not None else inference.bootstrap_p(replicates, part.side, part.strict)
         rows.append({
-            "point": point, "claim": part.claim, "parent": parent, "description": part.description, "unit": part.unit,
+            "point": point, "claim": part.claim, "parent": parent, "description": part.description,
+            "reading": part.reading, "unit": part.unit,
             "paper_value": paper, "estimate": estimate, "ci_low": low, "ci_high": high, "p": p,
             "verdict": level, "direction_only_verdict": old.get(parent),
         })

@@ -15,7 +15,7 @@ import pandas as pd
 
 from msgutil.numerics import commit_columns
 from msgutil.stats import inference
-from msgutil.stats.analysis import DISPLAY_NAMES, no_handshake, method_order, percent_change_vs_always
+from msgutil.stats.analysis import DISPLAY_NAMES, method_order, no_handshake, rmse_pairs
 
 ENDPOINTS = ("always", "never")
 COLUMNS = [
@@ -28,8 +28,16 @@ COLUMNS = [
     "rmse_change_pct",
     "rmse_change_ci_low",
     "rmse_change_ci_high",
+    "rmse_mean_change_pct",
+    "rmse_mean_change_ci_low",
+    "rmse_mean_change_ci_high",
     "n_cells",
 ]
+# reading (analysis.RMSE_READINGS) -> its error column and CI columns
+ERROR_COLUMNS = {
+    "median": ("rmse_change_pct", "rmse_change_ci_low", "rmse_change_ci_high"),
+    "mean": ("rmse_mean_change_pct", "rmse_mean_change_ci_low", "rmse_mean_change_ci_high"),
+}
 LOAD_GRID_POINTS = 101  # loads at which two methods are compared (dominance)
 
 
@@ -38,21 +46,19 @@ def _row(method: str, own: pd.DataFrame, always: pd.DataFrame, boot: inference.S
     load, load_draws = inference.reduce_resampled(
         inference.seed_matrix(own, "attempted", ["quantile_set"], boot.seeds), boot, np.nanmean
     )
-    if method == "always":
-        error, error_draws = 0.0, np.zeros(len(boot.draws))
-    else:
-        pairs = percent_change_vs_always(pd.concat([own, always]), "rmse")
-        error, error_draws = inference.reduce_resampled(
-            inference.seed_matrix(pairs, "pct_change", ["quantile_set"], boot.seeds), boot, np.nanmedian
-        )
-    return {
+    row = {
         "method": method,
         "attempted_mean": load,
         **dict(zip(("attempted_ci_low", "attempted_ci_high"), inference.percentile_ci(load, load_draws))),
-        "rmse_change_pct": error,
-        **dict(zip(("rmse_change_ci_low", "rmse_change_ci_high"), inference.percentile_ci(error, error_draws))),
-        "n_cells": len(own),
     }
+    for reading, (column, low, high) in ERROR_COLUMNS.items():
+        if method == "always":
+            error, error_draws = 0.0, np.zeros(len(boot.draws))
+        else:
+            pairs = rmse_pairs(pd.concat([own, always]))
+            error, error_draws = inference.rmse_change(pairs, reading, boot)
+        row |= {column: error, **dict(zip((low, high), inference.percentile_ci(error, error_draws)))}
+    return row | {"n_cells": len(own)}
 
 
 def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_resamples: int, seed: int) -> pd.DataFrame:
@@ -77,7 +83,7 @@ def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_r
     rank = {m: i for i, m in enumerate(method_order(table["method"]))}
     ordered = table.assign(_rank=table["method"].map(rank)).sort_values(["_rank", "percentile"], kind="stable")
     ordered = commit_columns(ordered, ["attempted_mean", "attempted_ci_low", "attempted_ci_high"], "count")
-    ordered = commit_columns(ordered, ["rmse_change_pct", "rmse_change_ci_low", "rmse_change_ci_high"], "pct")
+    ordered = commit_columns(ordered, [c for columns in ERROR_COLUMNS.values() for c in columns], "pct")
     return ordered.drop(columns="_rank").reset_index(drop=True)
 
 

@@ -33,6 +33,9 @@ from statsmodels.stats.multitest import multipletests
 from msgutil.stats.analysis import (
     DISPLAY_NAMES,
     TABLE_COLUMNS,
+    changed_share_pct,
+    mean_change_pct,
+    rmse_pairs,
     no_handshake,
     handshake_wilcoxon,
     method_order,
@@ -55,6 +58,8 @@ ENTRY_LABELS = {
     "successful_sd": "Successful σ",
     "successful_median_decrease_pct": "Median decrease successful (%)",
     "rmse_median_increase_pct": "Median RMSE increase (%)",
+    "rmse_mean_increase_pct": "Mean RMSE increase (%)",
+    "rmse_changed_share_pct": "Pairs with RMSE changed (%)",
 }
 
 
@@ -195,6 +200,27 @@ def _nanstd1(x, axis):
     return np.nanstd(x, axis=axis, ddof=1)
 
 
+def rmse_change(pairs: pd.DataFrame, reading: str, boot: SeedBootstrap) -> tuple[float, np.ndarray]:
+    """(estimate, (B,) replicates) of the RMSE change of one method's ``pairs``
+    (``analysis.rmse_pairs``) under ``reading``: "median" of the paired % changes, or "mean",
+    the % change of the mean RMSE over the same pairs."""
+    if reading == "median":
+        return reduce_resampled(seed_matrix(pairs, "pct_change", ["quantile_set"], boot.seeds), boot, np.nanmedian)
+    value, always = (seed_matrix(pairs, c, ["quantile_set"], boot.seeds) for c in ("value", "always"))
+    return reduce_resampled(np.hstack([value, always]), boot, _mean_change_of_halves(value.shape[1]))
+
+
+def _mean_change_of_halves(m: int):
+    """reduce(values (k, n 2m)) -> (k,): ``mean_change_pct`` of each row's seeds, every seed's
+    2m values being its m method RMSEs, then the m Always RMSEs of the same pairs."""
+
+    def reduce(values: np.ndarray, axis: int = 1) -> np.ndarray:
+        halves = values.reshape(len(values), -1, 2 * m)
+        return mean_change_pct(halves[..., :m], halves[..., m:], axis=(1, 2))
+
+    return reduce
+
+
 def table_one_replicates(cells: pd.DataFrame, boot: SeedBootstrap) -> TableReplicates:
     """Every Table I entry (as ``analysis.table_one``) on the original seeds and each resample."""
     base = no_handshake(cells)
@@ -206,6 +232,7 @@ def table_one_replicates(cells: pd.DataFrame, boot: SeedBootstrap) -> TableRepli
         j = TABLE_COLUMNS.index(column)
         estimate[i, j], replicates[:, i, j] = reduce_resampled(matrix, boot, reduce)
 
+    rmse = rmse_pairs(base)
     changes = {
         "attempted_median_decrease_pct": percent_change_vs_always(base, "attempted", decrease=True),
         "successful_median_decrease_pct": percent_change_vs_always(base, "successful", decrease=True),
@@ -222,6 +249,10 @@ def table_one_replicates(cells: pd.DataFrame, boot: SeedBootstrap) -> TableRepli
         for column, pairs in changes.items():
             matrix = seed_matrix(pairs[pairs["method"] == method], "pct_change", ["quantile_set"], boot.seeds)
             put(i, column, matrix, np.nanmedian)
+        own = rmse[rmse["method"] == method]
+        put(i, "rmse_changed_share_pct", seed_matrix(own, "pct_change", ["quantile_set"], boot.seeds), changed_share_pct)
+        j = TABLE_COLUMNS.index("rmse_mean_increase_pct")
+        estimate[i, j], replicates[:, i, j] = rmse_change(own, "mean", boot)
     index = pd.Index([DISPLAY_NAMES.get(m, m) for m in order], name="method")
     return TableReplicates(pd.DataFrame(estimate, index=index, columns=TABLE_COLUMNS), replicates)
 
