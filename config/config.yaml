@@ -94,6 +94,13 @@ frontier:                   # `snakemake --cores 2 frontier`: thresholds swept a
 study:                      # `snakemake --cores 2 study`: each point is a whole replication
   dir: results/study
   seeds: 30                 # evaluation seeds per point
+  match_team:               # point `team_matched`: GP length scale x patch scale nearest the paper's
+    target_successful: 44.93        #   Always successful mean and Never median RMSE increase,
+    target_never_rmse_pct: 73.98    #   from Always and Never cells only
+    length_scales_m: [5, 10, 20, 30, 40]
+    smallest_patch_m: [5, 10, 20]   # full-frame scene, patch_scales_m = [s, 2s, 3s]
+    seeds: 10
+    distance: relative_l1           # |S / S* - 1| + |R / R* - 1|, fixed before any candidate runs
   match:                    # point `matched`: the scene whose Always row is nearest the paper's
     target_successful: 44.93
     water_fraction: [0.4, 0.7, 1.0]

@@ -1,5 +1,6 @@
-# A tiny study for CI and quick checks: the small configuration, two points, two seeds,
-# a 2-candidate matched-environment grid and a 3-percentile frontier. On top of
+# A tiny study for CI and quick checks: the small configuration, three points (one of them
+# a GP reading), two seeds, a 2-candidate matched-environment grid, a 2-candidate
+# team-matched grid (10 seeds of Always and Never) and a 3-percentile frontier. On top of
 # config/config.yaml and config/small.yaml:
 #   snakemake --cores 2 study frontier --configfile config/config.yaml config/small.yaml config/small_study.yaml
 study:
@@ -7,6 +8,9 @@ study:
   seeds: 2
   match:
     water_fraction: [0.5, 1.0]
+    smallest_patch_m: [10]
+  match_team:
+    length_scales_m: [5, 20]
     smallest_patch_m: [10]
   points:          # config files merge key by key: null removes a point of config.yaml
     default: {}
@@ -22,6 +26,9 @@ study:
     per_teammate_u: null
     own_run_calibration: null
     radius_cells: null
+    gp_l10: null
+    gp_l40: null
+    gp_zero_mean: null
 frontier:
   percentiles: [0, 50, 95]
   points: [default]

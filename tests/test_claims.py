@@ -153,8 +153,9 @@ def test_claims_map_has_one_cell_per_point_and_claim(two_points, tmp_path):
 def test_study_markdown_states_where_each_claim_holds(two_points, reported):
     cells, _ = paper_like()
     tables = {"paper_like": inference.table_one_ci(cells, 200, 0)}
-    text = study_report.study_markdown(two_points, tables, {"point": "paper_like", "always_successful": 44.9},
-                                       reported)
+    matched = [{"point": "paper_like", "kind": "paper-matched", "always_successful": 44.9}]
+    readings = {"paper_like": "pilot fit", "swapped": "pilot fit, ℓ = 20 m held"}
+    text = study_report.study_markdown(two_points, tables, matched, reported, readings)
     for claim in two_points["claim"].unique():
         assert f"### {claim}\n" in text
     section = text.split("### reward_tradeoff_load\n")[1].split("###")[0]
@@ -164,6 +165,20 @@ def test_study_markdown_states_where_each_claim_holds(two_points, reported):
     assert "`reward_tradeoff_load` holds at `paper_like` and fails or is inconclusive at `swapped`" in conclusion
     assert "Table I at `paper_like` beside the paper's" in text and "always_successful: 44.9" in text
     assert "| Action | Median decrease attempted (%) | 42.50 | 42.50 [42.50, 42.50] | yes |" in text
+    by_reading = text.split("## Where each claim holds, by model reading and RMSE reading\n")[1]
+    assert "| Claim | RMSE reading | pilot fit | pilot fit, ℓ = 20 m held |" in by_reading
+    assert "| reward_tradeoff_load | – | 1/1 | 0/1 |" in by_reading  # holds at paper_like, not at swapped
+    assert "| never_rmse_mean | mean |" in by_reading
+
+
+def test_a_matched_claim_is_reported_as_such_and_left_out_of_the_counts(two_points, reported):
+    cells, steps = paper_like()
+    marked = claims.point_claims("team", cells, steps, reported, 200, 0, matched=("never_rmse",))
+    assert marked.set_index("claim").loc["never_rmse", "verdict"] == claims.MATCHED
+    assert (marked["verdict"] == claims.MATCHED).sum() == 1  # never_rmse_mean and _largest are judged
+    text = study_report.study_markdown(marked, {}, [], reported, {"team": "team-matched ℓ"})
+    assert "- matched by construction at: `team`" in text.split("### never_rmse\n")[1].split("###")[0]
+    assert "| never_rmse | median | – |" in text  # no judged point: not counted
 
 
 def test_point_and_study_stages_write_claims_csv_report_and_map(tmp_path):
@@ -192,8 +207,9 @@ def test_point_and_study_stages_write_claims_csv_report_and_map(tmp_path):
               "candidates": {"water100_patch10m": {"scene": scene, "always_successful_mean": 45.0, "distance": 0.07}}}
     (tmp_path / "choice.yaml").write_text(yaml.safe_dump(choice))
     reporting.study(list(points), [tmp_path / p / "claims.csv" for p in points],
-                   [tmp_path / p / "table_ci.csv" for p in points], REPORTED, tmp_path / "choice.yaml",
-                   tmp_path / "claims.csv", tmp_path / "study.md", tmp_path / "figures" / "claims_map")
+                   [tmp_path / p / "table_ci.csv" for p in points], REPORTED, tmp_path / "choice.yaml", None,
+                   dict.fromkeys(points, "pilot fit"), tmp_path / "claims.csv", tmp_path / "study.md",
+                   tmp_path / "figures" / "claims_map")
     out = pd.read_csv(tmp_path / "claims.csv")
     assert list(out.columns) == claims.COLUMNS
     defined = out.dropna(subset=["estimate"])
@@ -204,6 +220,7 @@ def test_point_and_study_stages_write_claims_csv_report_and_map(tmp_path):
     assert (tmp_path / "figures" / "claims_map.png").exists()
     first = (tmp_path / "claims.csv").read_bytes()
     reporting.study(list(points), [tmp_path / p / "claims.csv" for p in points],
-                   [tmp_path / p / "table_ci.csv" for p in points], REPORTED, None,
-                   tmp_path / "claims.csv", tmp_path / "study2.md", tmp_path / "figures" / "claims_map")
+                   [tmp_path / p / "table_ci.csv" for p in points], REPORTED, None, None,
+                   dict.fromkeys(points, "pilot fit"), tmp_path / "claims.csv", tmp_path / "study2.md",
+                   tmp_path / "figures" / "claims_map")
     assert (tmp_path / "claims.csv").read_bytes() == first

@@ -1,6 +1,7 @@
 """The Snakemake pipeline end to end on config/small.yaml, in a scratch working directory."""
 
 import os
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -169,7 +170,7 @@ STUDY_OUT = f"{SMALL_OUT}/study"  # study.dir of config/small_study.yaml
 
 @pytest.fixture(scope="module")
 def tiny_study(tmp_path_factory):
-    """The tiny study (2 points + matched, 2 seeds) and its frontier, run once."""
+    """The tiny study (3 points + matched + team-matched, 2 seeds) and its frontier, run once."""
     cwd = workdir(tmp_path_factory.mktemp("study"))
     snakemake(cwd, "study", "frontier", "--cores", "2", "--quiet", *STUDY)
     return cwd
@@ -179,14 +180,23 @@ def test_tiny_study_claims_table(tiny_study):
     claims = pd.read_csv(tiny_study / STUDY_OUT / "claims.csv")
     expected = ["point", "claim", "paper_value", "estimate", "ci_low", "ci_high", "p", "verdict"]
     assert set(expected) <= set(claims.columns)
-    assert sorted(claims["point"].unique()) == ["default", "fixed_thresholds", "matched"]
+    assert sorted(claims["point"].unique()) == ["default", "fixed_thresholds", "gp_l20", "matched", "team_matched"]
     assert not claims.duplicated(["point", "claim"]).any()
     per_point = claims.groupby("point")["claim"].apply(frozenset)
     assert per_point.nunique() == 1  # every point has every claim, once
     defined = claims.dropna(subset=["estimate", "ci_low", "ci_high"])
     assert (defined["ci_low"] <= defined["estimate"]).all() and (defined["estimate"] <= defined["ci_high"]).all()
     verdicts = {"reproduced", "direction holds", "inconclusive", "contradicted", "not evaluable"}
-    assert set(claims["verdict"]) <= verdicts and claims["verdict"].notna().all()
+    judged = claims[claims["verdict"] != "matched by construction"]
+    assert set(judged["verdict"]) <= verdicts and claims["verdict"].notna().all()
+    # only the team-matched point's target (Table I's reading) is matched by construction
+    matched = claims[claims["verdict"] == "matched by construction"]
+    assert matched[["point", "claim"]].values.tolist() == [["team_matched", "never_rmse"]]
+    # both RMSE readings, side by side, for every RMSE claim
+    rmse = claims[claims["point"] == "default"].dropna(subset=["reading"])
+    assert set(rmse["reading"]) == {"median", "mean"}
+    assert sorted(rmse.loc[rmse["reading"] == "mean", "claim"]) == sorted(
+        f"{c}_mean" for c in rmse.loc[rmse["reading"] == "median", "claim"])
     assert (tiny_study / f"{SMALL_OUT}/figures/claims_map.png").stat().st_size > 0
     assert "## " in (tiny_study / f"{SMALL_OUT}/study.md").read_text()
 
@@ -202,6 +212,47 @@ def test_tiny_study_matched_point_uses_the_chosen_scene(tiny_study):
     # only Always ran in the candidates
     cells = pd.read_parquet(tiny_study / STUDY_OUT / f"match/{choice['chosen']}/collected/cells.parquet")
     assert set(cells["method"]) == {"always"}
+
+
+def test_tiny_study_gp_reading_point_holds_its_length_scale(tiny_study):
+    gp = yaml.safe_load((tiny_study / STUDY_OUT / "gp_l20/calibration/gp.yaml").read_text())
+    default = yaml.safe_load((tiny_study / STUDY_OUT / "default/calibration/gp.yaml").read_text())
+    assert gp["length_scale_m"] == 20.0 and gp["fixed"] == {"length_scale_m": 20}
+    assert (gp["signal_var"], gp["mean"]) == (default["signal_var"], default["mean"])  # the free fit's
+    assert "gp_l20" in (tiny_study / f"{SMALL_OUT}/study.md").read_text()
+
+
+def test_tiny_study_team_matched_point_uses_the_chosen_scene_and_length_scale(tiny_study):
+    choice = yaml.safe_load((tiny_study / STUDY_OUT / "match_team/choice.yaml").read_text())
+    assert set(choice["candidates"]) == {"l5m_patch10m", "l20m_patch10m"}
+    targets = choice["targets"]
+    for row in choice["candidates"].values():
+        gaps = [row["always_successful_mean"] / targets["always_successful_mean"] - 1,
+                row["never_rmse_median_increase_pct"] / targets["never_rmse_median_increase_pct"] - 1]
+        assert row["distance"] == pytest.approx(abs(gaps[0]) + abs(gaps[1]), abs=1e-6)
+    distances = {name: row["distance"] for name, row in choice["candidates"].items()}
+    assert choice["chosen"] == min(distances, key=distances.get)
+    chosen = tiny_study / STUDY_OUT / f"match_team/{choice['chosen']}"
+    team = tiny_study / STUDY_OUT / "team_matched"
+    assert (team / "scene/synthetic_lake.tif").read_bytes() == (chosen / "scene/synthetic_lake.tif").read_bytes()
+    chosen_gp, team_gp = (yaml.safe_load((d / "calibration/gp.yaml").read_text()) for d in (chosen, team))
+    assert team_gp["length_scale_m"] == chosen_gp["length_scale_m"] == choice["gp_fixed"]["length_scale_m"]
+    assert (team_gp["signal_var"], team_gp["mean"]) == (chosen_gp["signal_var"], chosen_gp["mean"])
+    for name in choice["candidates"]:  # the candidates ran Always and Never only, 10 seeds each
+        cells = pd.read_parquet(tiny_study / STUDY_OUT / f"match_team/{name}/collected/cells.parquet")
+        assert set(cells["method"]) == {"always", "never"} and cells["seed"].nunique() == 10
+
+
+def test_match_team_reads_only_always_and_never_cells(tmp_path_factory):
+    """The rule's inputs, from Snakemake's own DAG: every cell upstream of match_team's choice
+    is an Always or Never cell of a candidate, and no utility method's cell is planned."""
+    cwd = workdir(tmp_path_factory.mktemp("team_inputs"))
+    result = snakemake(cwd, f"{STUDY_OUT}/match_team/choice.yaml", "-n", "--forceall", "--cores", "2", *STUDY)
+    cells = re.findall(r"cells/[a-z_]+/([a-z_0-9]+)/(?:no_)?handshake/seed\d+\.json", result.stdout)
+    assert cells and set(cells) == {"always", "never"}
+    assert "rule match_team:" in result.stdout
+    roots = set(re.findall(rf"{STUDY_OUT}/([a-z_]+)/[a-z0-9_]+/cells/", result.stdout))
+    assert roots == {"match_team"}
 
 
 def test_tiny_study_frontier_end_points(tiny_study):

@@ -107,6 +107,12 @@ CHANGES = {
     "study.match.target_successful": (40.0, set()),
     "study.match.water_fraction": ([0.5], set()),
     "study.match.smallest_patch_m": ([15], set()),
+    "study.match_team.target_successful": (40.0, set()),
+    "study.match_team.target_never_rmse_pct": (50.0, set()),
+    "study.match_team.length_scales_m": ([15], set()),
+    "study.match_team.smallest_patch_m": ([15], set()),
+    "study.match_team.seeds": (12, set()),
+    "study.match_team.distance": ("relative_l2", set()),
 }
 
 
@@ -114,7 +120,7 @@ CHANGES = {
 # the base, and some combinations are invalid by design (e.g. thresholds.source: fixed
 # under the point per_set_thresholds). The study does not feed the default target.
 NO_STUDY = {
-    "study": {"points": dict.fromkeys(validate({})["study"]["points"]), "match": None},
+    "study": {"points": dict.fromkeys(validate({})["study"]["points"]), "match": None, "match_team": None},
     "frontier": {"points": []},
 }
 

@@ -18,7 +18,7 @@ from msgutil.experiment.cells import batches, cell_from_stem, cells
 
 
 def base(**study) -> dict:
-    return validate({"study": {"points": {}, "match": None} | study, "frontier": {"points": []}})
+    return validate({"study": {"points": {}, "match": None, "match_team": None} | study, "frontier": {"points": []}})
 
 
 def test_subset_keeps_exactly_the_dotted_keys():

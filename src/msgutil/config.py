@@ -199,6 +199,8 @@ def subset(config: dict, keys) -> dict:
 
 
 MATCHED = "matched"  # the study point whose scene the match_environment rule chooses
+TEAM_MATCHED = "team_matched"  # the study point whose scene and GP length scale match_team chooses
+TEAM_METHODS = ["always", "never"]  # the only cells match_team may read
 
 
 def _point(base: dict, name: str, overrides: dict, out_dir: str, seeds: int) -> dict:
@@ -232,14 +234,17 @@ def study_points(config: dict) -> dict:
 
     Each point writes to ``study.dir/<name>`` and has ``study.seeds`` evaluation seeds
     unless it sets experiment.seeds. With ``study.match``, the point ``matched`` is the
-    base configuration whose scene the rule match_environment chooses.
+    base configuration whose scene the rule match_environment chooses; with
+    ``study.match_team``, the point ``team_matched`` is the base configuration whose scene and
+    GP length scale the rule match_team chooses.
     """
     study = config["study"]
     points = {name: o for name, o in study["points"].items() if o is not None}
-    if study["match"] is not None:
-        if MATCHED in points:
-            raise ConfigError(f"config key study.points.{MATCHED}: the name is taken by study.match")
-        points[MATCHED] = {}
+    for key, name in (("match", MATCHED), ("match_team", TEAM_MATCHED)):
+        if study[key] is not None:
+            if name in points:
+                raise ConfigError(f"config key study.points.{name}: the name is taken by study.{key}")
+            points[name] = {}
     return {name: _point(config, name, o, f"{study['dir']}/{name}", study["seeds"]) for name, o in points.items()}
 
 
@@ -272,6 +277,43 @@ def match_candidates(config: dict) -> dict:
         name: _point(config, name, {"scene": scene} | always_only, f"{study['dir']}/match/{name}", study["seeds"])
         for name, scene in match_grid(config).items()
     }
+
+
+def match_team_grid(config: dict) -> dict:
+    """{candidate name: overrides (scene, gp.fixed)} of the team-matched grid ({} without one)."""
+    team = config["study"]["match_team"]
+    if team is None:
+        return {}
+    return {
+        f"l{ell:g}m_patch{s:g}m": {
+            "scene": {"water_fraction": 1.0, "patch_scales_m": [s, 2 * s, 3 * s]},
+            "gp": {"fixed": {"length_scale_m": ell}},
+        }
+        for ell in team["length_scales_m"]
+        for s in team["smallest_patch_m"]
+    }
+
+
+def match_team_candidates(config: dict) -> dict:
+    """{candidate name: validated configuration}: the Always and Never runs match_team chooses from."""
+    study = config["study"]
+    team = study["match_team"]
+    only = {"experiment": {"methods": TEAM_METHODS, "handshake": [False], "seeds": list(range(team["seeds"]))}} if team else {}
+    return {
+        name: _point(config, name, overrides | only, f"{study['dir']}/match_team/{name}", study["seeds"])
+        for name, overrides in match_team_grid(config).items()
+    }
+
+
+def model_reading(config: dict) -> str:
+    """A point's GP model reading, as the study report labels it: "pilot fit", or what it holds."""
+    if config["gp"]["source"] == "fixed":
+        return "fixed hyperparameters"
+    if config["output"]["dir"].endswith(f"/{TEAM_MATCHED}"):
+        return "team-matched ℓ"
+    names = {"length_scale_m": "ℓ = {:g} m", "signal_var": "σ² = {:g}", "mean": "mean {:g}"}
+    held = [names[k].format(v) for k, v in sorted(config["gp"]["fixed"].items())]
+    return "pilot fit" + (f", {', '.join(held)} held" if held else "")
 
 
 def output_path(config: dict, name: str) -> str:

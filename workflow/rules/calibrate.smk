@@ -5,6 +5,7 @@
 rule fit_gp:
     input:
         field="{root}/field/field.npz",
+        choice=gp_choice,
     output:
         "{root}/calibration/gp.yaml",
     log:

@@ -15,9 +15,13 @@ from snakemake.exceptions import WorkflowError
 from msgutil.config import (
     ConfigError,
     MATCHED,
+    TEAM_MATCHED,
     frontier_roots,
     match_candidates,
     match_grid,
+    match_team_candidates,
+    match_team_grid,
+    model_reading,
     study_points,
     subset,
     validate,
@@ -27,6 +31,7 @@ try:
     _validated = validate(config)
     POINTS = study_points(_validated)
     CANDIDATES = match_candidates(_validated)
+    TEAM_CANDIDATES = match_team_candidates(_validated)
     FRONTIERS = frontier_roots(_validated, POINTS)
 except ConfigError as err:
     raise WorkflowError(f"invalid configuration: {err}")
@@ -69,11 +74,17 @@ STUDY_DIR = config["study"]["dir"]
 ROOTS = {RESULTS: config}
 ROOTS |= {cfg["output"]["dir"]: cfg for cfg in POINTS.values()}
 ROOTS |= {cfg["output"]["dir"]: cfg for cfg in CANDIDATES.values()}
+ROOTS |= {cfg["output"]["dir"]: cfg for cfg in TEAM_CANDIDATES.values()}
 ROOTS |= {root: cfg for root, (_, _, cfg) in FRONTIERS.items()}
 STUDY_ROOTS = [cfg["output"]["dir"] for cfg in POINTS.values()]
 CANDIDATE_ROOTS = {name: cfg["output"]["dir"] for name, cfg in CANDIDATES.items()}
 MATCHED_ROOT = f"{STUDY_DIR}/{MATCHED}"
 MATCH_CHOICE = f"{STUDY_DIR}/match/choice.yaml"
+TEAM_CANDIDATE_ROOTS = {
+    name: cfg["output"]["dir"] for name, cfg in TEAM_CANDIDATES.items()
+}
+TEAM_MATCHED_ROOT = f"{STUDY_DIR}/{TEAM_MATCHED}"
+TEAM_CHOICE = f"{STUDY_DIR}/match_team/choice.yaml"
 
 # {root} matches exactly the known roots (longest first, so "results/study/x" is
 # never read as root "results" plus a path).

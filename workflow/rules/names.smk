@@ -6,6 +6,9 @@ ROOT_NAMES = {RESULTS: "replication"}
 ROOT_NAMES |= {cfg["output"]["dir"]: name for name, cfg in POINTS.items()}
 ROOT_NAMES |= {root: f"match_{name}" for name, root in CANDIDATE_ROOTS.items()}
 ROOT_NAMES |= {
+    root: f"match_team_{name}" for name, root in TEAM_CANDIDATE_ROOTS.items()
+}
+ROOT_NAMES |= {
     root: f"{ROOT_NAMES[point]}_frontier_p{pct:g}".replace(".", "_")
     for root, (point, pct, _) in FRONTIERS.items()
 }

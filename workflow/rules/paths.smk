@@ -43,8 +43,16 @@ def raster_of(wildcards):
 
 
 def scene_choice(wildcards):
-    """The matched point's scene settings come from match_environment; other scenes from config."""
-    return [MATCH_CHOICE] if wildcards.root == MATCHED_ROOT else []
+    """The matched points' scene settings come from match_environment or match_team; other
+    scenes from config."""
+    return {MATCHED_ROOT: [MATCH_CHOICE], TEAM_MATCHED_ROOT: [TEAM_CHOICE]}.get(
+        wildcards.root, []
+    )
+
+
+def gp_choice(wildcards):
+    """The team-matched point's GP length scale comes from match_team; other roots' from config."""
+    return [TEAM_CHOICE] if wildcards.root == TEAM_MATCHED_ROOT else []
 
 
 def cell_paths(root, suffix):

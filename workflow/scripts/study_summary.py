@@ -12,6 +12,8 @@ with job(snakemake.log[0], snakemake.threads):
         snakemake.input.tables_ci,
         snakemake.input.reported,
         next(iter(snakemake.input.match), None),
+        next(iter(snakemake.input.match_team), None),
+        snakemake.params.readings,
         snakemake.output.claims,
         snakemake.output.md,
         Path(snakemake.output.pdf).with_suffix(""),

@@ -46,6 +46,7 @@ VERDICT_COLOURS = {  # a fixed legend: green for the two levels where a claim ho
     claim_verdicts.INCONCLUSIVE: "#fee08b",
     claim_verdicts.CONTRADICTED: "#d73027",
     claim_verdicts.NOT_EVALUABLE: "#e0e0e0",
+    claim_verdicts.MATCHED: "#9ecae1",
 }
 ROBOT_COLOURS = sns.color_palette("tab10", 10).as_hex()
 ATTEMPTED_COLOUR = "tab:blue"

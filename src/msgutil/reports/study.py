@@ -2,8 +2,8 @@
 
 ``claims`` is the concatenated ``claims.point_claims`` output of every point,
 ``tables_ci`` maps a point to its ``inference.table_one_ci`` output, ``matched``
-describes the paper-matched environment (``{"point": name, ...}``: the other
-keys, e.g. the grid and the distances, are listed as given) or is None, and
+lists the matched environments (``{"point": name, "kind": ..., ...}``: the other
+keys, e.g. the grid and the distances, are listed as given), and
 ``reported`` is paper/reported.yaml. Every sentence is generated from the
 verdicts; no number is written by hand.
 """
@@ -26,6 +26,8 @@ LEVEL_RULES = {
     cl.INCONCLUSIVE: "the CI reaches 0",
     cl.CONTRADICTED: "the CI lies wholly on the other side of 0",
     cl.NOT_EVALUABLE: "the estimate is undefined (a method or pair is missing)",
+    cl.MATCHED: "the environment was chosen to match this estimand (`team_matched`), so it is no "
+                "evidence and is left out of every count",
 }
 
 
@@ -50,8 +52,9 @@ def _claim_section(claim: str, rows: pd.DataFrame, reported: dict) -> list[str]:
         f"- inconclusive at: {_names(_points_with(rows, [cl.INCONCLUSIVE]))}",
         f"- fails (contradicted) at: {_names(_points_with(rows, [cl.CONTRADICTED]))}",
     ]
-    if rows["verdict"].eq(cl.NOT_EVALUABLE).any():
-        lines.append(f"- not evaluable at: {_names(_points_with(rows, [cl.NOT_EVALUABLE]))}")
+    for level in cl.UNJUDGED:
+        if rows["verdict"].eq(level).any():
+            lines.append(f"- {level} at: {_names(_points_with(rows, [level]))}")
     lines += ["", "| Point | Estimate [95% CI] | p | p (Holm) | Verdict | Direction-only rule |",
               "|:---|---:|---:|---:|:---|:---|"]
     for r in rows.itertuples(index=False):
@@ -63,11 +66,11 @@ def _claim_section(claim: str, rows: pd.DataFrame, reported: dict) -> list[str]:
     return lines + [""]
 
 
-def _conclusion(claims: pd.DataFrame, matched: dict | None) -> list[str]:
+def _conclusion(claims: pd.DataFrame, matched: list) -> list[str]:
     """Plain-language summary from the verdict counts alone."""
     always, never, mixed = [], [], []
     for claim, rows in claims.groupby("claim", sort=False):
-        evaluated = rows[rows["verdict"] != cl.NOT_EVALUABLE]
+        evaluated = rows[~rows["verdict"].isin(cl.UNJUDGED)]
         holds = evaluated["verdict"].isin(cl.HOLDS)
         if evaluated.empty:
             continue
@@ -84,24 +87,58 @@ def _conclusion(claims: pd.DataFrame, matched: dict | None) -> list[str]:
                      f"inconclusive at {_names(rows.loc[~rows['verdict'].isin(cl.HOLDS), 'point'].tolist())}.")
     if never:
         lines.append(f"Not supported anywhere: {', '.join(c for c, _ in never)}.")
-    sized = claims[claims["paper_value"].notna() & (claims["verdict"] != cl.NOT_EVALUABLE)]
+    sized = claims[claims["paper_value"].notna() & ~claims["verdict"].isin(cl.UNJUDGED)]
     n_reproduced = int(sized["verdict"].eq(cl.REPRODUCED).sum())
     n_direction = int(sized["verdict"].eq(cl.DIRECTION_HOLDS).sum())
     lines.append(f"Of the {len(sized)} evaluable (point, claim) pairs where the paper gives an effect size, "
                  f"{n_reproduced} reproduce it (the paper's value is inside the CI) and {n_direction} more "
                  "hold in direction only.")
-    if matched is not None:
-        rows = claims[claims["point"] == matched["point"]]
+    for env in matched:
+        rows = claims[(claims["point"] == env["point"]) & ~claims["verdict"].isin(cl.UNJUDGED)]
         holding = rows.loc[rows["verdict"].isin(cl.HOLDS), "claim"].tolist()
         failing = rows.loc[rows["verdict"] == cl.CONTRADICTED, "claim"].tolist()
-        lines.append(f"In the paper-matched environment (`{matched['point']}`) {len(holding)} of {len(rows)} "
+        lines.append(f"In the {env['kind']} environment (`{env['point']}`) {len(holding)} of {len(rows)} judged "
                      f"claims hold ({', '.join(holding) or 'none'}) and {len(failing)} are contradicted "
                      f"({', '.join(failing) or 'none'}).")
     return ["## Conclusion", "", " ".join(lines), ""]
 
 
-def study_markdown(claims: pd.DataFrame, tables_ci: dict, matched: dict | None, reported: dict) -> str:
-    """results/study.md as Markdown (ends in a newline)."""
+def _by_reading(claims: pd.DataFrame, readings: dict) -> list[str]:
+    """Claim by claim, where it holds under each model reading (``readings``: {point: label},
+    points of one label pooled) and each RMSE reading (the claim ids: ``_mean`` is the text's)."""
+    labels = list(dict.fromkeys(readings[p] for p in claims["point"].unique()))
+    lines = ["## Where each claim holds, by model reading and RMSE reading", "",
+             "Each cell: the number of points of that GP reading where the claim holds (reproduced or "
+             "direction holds), of those where it is judged. A claim id ending in `_mean` is the text's "
+             "RMSE reading (change of the mean RMSE), its twin without the suffix Table I's (median of "
+             "the paired changes).", "",
+             "| Claim | RMSE reading | " + " | ".join(labels) + " |",
+             "|:---|:---|" + "---:|" * len(labels)]
+    sentences = []
+    for claim, rows in claims.groupby("claim", sort=False):
+        judged = rows[~rows["verdict"].isin(cl.UNJUDGED)].assign(label=lambda f: f["point"].map(readings))
+        cells, where = [], {"holds": [], "mixed": [], "fails": []}
+        for label in labels:
+            group = judged[judged["label"] == label]
+            n_hold = int(group["verdict"].isin(cl.HOLDS).sum())
+            cells.append(f"{n_hold}/{len(group)}" if len(group) else "–")
+            if len(group):
+                where["holds" if n_hold == len(group) else "fails" if n_hold == 0 else "mixed"].append(label)
+        reading = rows["reading"].iloc[0] if isinstance(rows["reading"].iloc[0], str) else ""
+        lines.append(f"| {claim} | {reading or '–'} | " + " | ".join(cells) + " |")
+        if reading:
+            sentences.append(f"- `{claim}` ({reading} RMSE): holds at every judged point under "
+                             f"{', '.join(where['holds']) or 'no reading'}; at some under "
+                             f"{', '.join(where['mixed']) or 'none'}; nowhere under {', '.join(where['fails']) or 'none'}.")
+    return lines + ["", *sentences, ""]
+
+
+def study_markdown(claims: pd.DataFrame, tables_ci: dict, matched: list, reported: dict, readings: dict) -> str:
+    """results/study.md as Markdown (ends in a newline).
+
+    ``matched``: the matched environments' summaries (``{"point", "kind", ...}``, possibly
+    none); ``readings``: {point: its GP model reading's label}.
+    """
     points = list(claims["point"].unique())
     lines = [
         "# When do the paper's claims hold?",
@@ -117,14 +154,16 @@ def study_markdown(claims: pd.DataFrame, tables_ci: dict, matched: dict | None, 
               "## Claims by condition", ""]
     for claim, rows in claims.groupby("claim", sort=False):
         lines += _claim_section(claim, rows, reported)
-    if matched is not None:
-        lines += ["## The paper-matched environment", "", f"Point: `{matched['point']}`."]
+    for env in matched:
+        lines += [f"## The {env['kind']} environment", "", f"Point: `{env['point']}`."]
         lines += [f"- {key}: {json.dumps(value, sort_keys=True, default=str)}"
-                  for key, value in sorted(matched.items()) if key != "point"]
-        lines += ["", table_ci_section(tables_ci[matched["point"]], reported,
-                                       f"Table I at `{matched['point']}` beside the paper's")]
+                  for key, value in sorted(env.items()) if key not in ("point", "kind")]
+        lines += ["", table_ci_section(tables_ci[env["point"]], reported,
+                                       f"Table I at `{env['point']}` beside the paper's")]
     lines += _conclusion(claims, matched)
-    others = [p for p in points if p in tables_ci and (matched is None or p != matched["point"])]
+    lines += _by_reading(claims, readings)
+    shown = {env["point"] for env in matched}
+    others = [p for p in points if p in tables_ci and p not in shown]
     for point in others:
         lines += [table_ci_section(tables_ci[point], reported, f"Appendix: Table I at `{point}`")]
     return "\n".join(lines).rstrip("\n") + "\n"

@@ -435,6 +435,46 @@ properties:
             gp: {fixed: {length_scale_m: 40}}
           gp_zero_mean:
             gp: {fixed: {mean: 0}}
+      match_team:
+        description: >
+          The team-matched environment (point `team_matched`): over GP length scales crossed
+          with the full-frame scene's patch scales, the candidate nearest the paper on the two
+          numbers the environment determines, Always's mean successful transmissions and
+          Never's median RMSE increase (Table I). Only Always and Never cells enter the choice;
+          each candidate's signal variance and mean are its own free pilot fit's (gp.fixed).
+          null adds no team-matched point.
+        type: [object, "null"]
+        additionalProperties: false
+        default: {}
+        properties:
+          target_successful: {description: "The paper's Always successful mean (Table I).", type: number, exclusiveMinimum: 0, default: 44.93}
+          target_never_rmse_pct: {description: "The paper's Never median RMSE increase in % (Table I).", type: number, exclusiveMinimum: 0, default: 73.98}
+          length_scales_m:
+            description: Candidate GP length scales (m), held with gp.fixed.length_scale_m.
+            type: array
+            items: {type: number, exclusiveMinimum: 0}
+            minItems: 1
+            uniqueItems: true
+            default: [5, 10, 20, 30, 40]
+          smallest_patch_m:
+            description: Candidate smallest patch scales s (m) of the full-frame scene; patch_scales_m is [s, 2s, 3s].
+            type: array
+            items: {type: number, exclusiveMinimum: 0}
+            minItems: 1
+            uniqueItems: true
+            default: [5, 10, 20]
+          seeds:
+            description: Evaluation seeds (0 .. seeds-1) of every candidate's Always and Never cells.
+            type: integer
+            minimum: 10
+            default: 10
+          distance:
+            description: >
+              How a candidate's two values are compared with the targets, fixed before any
+              candidate runs: relative_l1 = |S / S* - 1| + |R / R* - 1|; relative_l2 the
+              square root of the sum of their squares.
+            enum: [relative_l1, relative_l2]
+            default: relative_l1
       match:
         description: >
           The paper-matched environment (point `matched`): over the grid of scene settings

@@ -20,18 +20,21 @@ from msgutil.sim.gp import Hyper
 from msgutil.sim.mission import MissionSpec
 
 
-def fit_gp(config: dict, field_npz, out_yaml) -> None:
+def fit_gp(config: dict, field_npz, out_yaml, choice_yaml=None) -> None:
     """GP hyperparameters: the pilot-survey fit (gp.source: fit) or the config's fixed values.
 
     With gp.fixed, the listed hyperparameters are held at their values and the others are
     the free fit's (``free_fit`` in the file). A fitted value that is not held and ended on
     a bound of the search raises ValueError naming the key (``calibration.check_interior``).
 
+    With ``choice_yaml`` (match_team's output) its chosen ``gp_fixed`` values are held too.
     gp.yaml holds them snapped (``numerics.snap``), which every consumer reads, and the
     unsnapped values under ``raw``.
     """
     fld = Field.load(field_npz)
-    noise_sd, gp = config["sensor"]["noise_sd"], config["gp"]
+    noise_sd, gp = config["sensor"]["noise_sd"], dict(config["gp"])
+    if choice_yaml:
+        gp["fixed"] = gp["fixed"] | experiment.read_yaml(choice_yaml)["gp_fixed"]
     hyper = experiment.hyper_from_config(config)
     record = {"source": gp["source"]}
     if gp["source"] == "fit":

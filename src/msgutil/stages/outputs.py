@@ -13,7 +13,7 @@ import pandas as pd
 from msgutil.stats import analysis, claims, frontier, inference
 from msgutil.experiment import cells as experiment
 from msgutil.reports import environments as environments_report, plots, replication as report, study as study_report
-from msgutil.config import MATCHED
+from msgutil.config import MATCHED, TEAM_MATCHED
 from msgutil.data.field import Field
 from msgutil.files import atomic_path, write_text
 from msgutil.stages.calibration import read_utilities
@@ -48,6 +48,9 @@ def _write_csv(frame: pd.DataFrame, path) -> None:
         frame.to_csv(tmp, index=False, float_format=CSV_FLOAT_FORMAT, na_rep="", lineterminator="\n")
 
 
+TEAM_MATCHED_CLAIMS = ("never_rmse",)  # match_team's target, in Table I's (median) reading
+
+
 def point_statistics(config: dict, point: str, cells_parquet, steps_parquet, reported_yaml,
                      out_claims_csv, out_table_ci_csv, out_table_ci_md, out_handshake_json) -> None:
     """One point's claims (``claims.point_claims``), Table I with CIs (CSV, Markdown) and the
@@ -61,7 +64,8 @@ def point_statistics(config: dict, point: str, cells_parquet, steps_parquet, rep
     n_resamples, seed = statistics["n_resamples"], statistics["seed"]
     context = {"n_robots": mission["n_robots"], "steps": mission["n_robots"] * mission["budget"]}
     reported = experiment.read_yaml(reported_yaml)
-    _write_csv(claims.point_claims(point, cells, steps, reported, n_resamples, seed, context), out_claims_csv)
+    matched = TEAM_MATCHED_CLAIMS if point == TEAM_MATCHED else ()
+    _write_csv(claims.point_claims(point, cells, steps, reported, n_resamples, seed, context, matched), out_claims_csv)
     table_ci = inference.table_one_ci(cells, n_resamples, seed)
     _write_csv(table_ci, out_table_ci_csv)
     write_text(out_table_ci_md, inference.table_ci_markdown(table_ci))
@@ -69,19 +73,21 @@ def point_statistics(config: dict, point: str, cells_parquet, steps_parquet, rep
     analysis.write_rounded_json(inference.handshake_over_seeds(cells, boot, seed)[0], out_handshake_json)
 
 
-def study(points: list[str], claims_csvs, table_ci_csvs, reported_yaml, match_yaml, out_claims_csv,
-          out_md, claims_map_stem) -> None:
+def study(points: list[str], claims_csvs, table_ci_csvs, reported_yaml, match_yaml, team_yaml, readings: dict,
+          out_claims_csv, out_md, claims_map_stem) -> None:
     """results/study/claims.csv, results/study.md and the claims map from every point's outputs.
 
     ``points``, ``claims_csvs`` and ``table_ci_csvs`` are aligned; ``match_yaml``
-    (match_environment's choice) may be None when the study has no matched point.
+    (match_environment's choice) and ``team_yaml`` (match_team's) may be None when the study
+    has no such point; ``readings`` is {point: its GP model reading's label}.
     """
-    frame = pd.concat([pd.read_csv(p) for p in claims_csvs], ignore_index=True)
+    frame = pd.concat([pd.read_csv(p, keep_default_na=False, na_values=[""]) for p in claims_csvs], ignore_index=True)
     tables = {point: pd.read_csv(p) for point, p in zip(points, table_ci_csvs)}
-    matched = matched_summary(experiment.read_yaml(match_yaml)) if match_yaml else None
+    matched = [matched_summary(experiment.read_yaml(match_yaml))] if match_yaml else []
+    matched += [team_matched_summary(experiment.read_yaml(team_yaml))] if team_yaml else []
     reported = experiment.read_yaml(reported_yaml)
     _write_csv(frame, out_claims_csv)
-    write_text(out_md, study_report.study_markdown(frame, tables, matched, reported))
+    write_text(out_md, study_report.study_markdown(frame, tables, matched, reported, readings))
     plots.claims_map(frame, claims_map_stem)
 
 
@@ -137,8 +143,26 @@ def matched_summary(choice: dict) -> dict:
     )
     return {
         "point": MATCHED,
+        "kind": "paper-matched",
         "chosen scene": f"{choice['chosen']} ({choice['scene']})",
         "target (paper's Always successful mean)": choice["target_successful"],
+        "candidates": grid,
+    }
+
+
+def team_matched_summary(choice: dict) -> dict:
+    """What the study report says of the team-matched point: the choice, its grid and distances."""
+    grid = "; ".join(
+        f"{name}: Always successful {row['always_successful_mean']:.2f}, Never median RMSE increase "
+        f"{row['never_rmse_median_increase_pct']:.2f}% (distance {row['distance']:.3f})"
+        for name, row in choice["candidates"].items()
+    )
+    return {
+        "point": TEAM_MATCHED,
+        "kind": "team-matched",
+        "chosen": f"{choice['chosen']} (scene {choice['scene']}, GP held {choice['gp_fixed']})",
+        "targets (paper's Table I)": choice["targets"],
+        "distance": choice["distance"],
         "candidates": grid,
     }
 

@@ -46,7 +46,9 @@ from msgutil.stats.analysis import TABLE_COLUMNS, format_number
 
 REPRODUCED, DIRECTION_HOLDS = "reproduced", "direction holds"
 INCONCLUSIVE, CONTRADICTED, NOT_EVALUABLE = "inconclusive", "contradicted", "not evaluable"
-VERDICTS = (REPRODUCED, DIRECTION_HOLDS, INCONCLUSIVE, CONTRADICTED, NOT_EVALUABLE)
+MATCHED = "matched by construction"  # an estimand the environment was chosen to match (match_team)
+VERDICTS = (REPRODUCED, DIRECTION_HOLDS, INCONCLUSIVE, CONTRADICTED, NOT_EVALUABLE, MATCHED)
+UNJUDGED = (NOT_EVALUABLE, MATCHED)  # verdicts left out of every count of where a claim holds
 HOLDS = (REPRODUCED, DIRECTION_HOLDS)
 
 # The paper's claims as the replication report judges them: direction-only verdicts from the
@@ -393,9 +395,12 @@ def _parts(reported: dict, cells: pd.DataFrame, steps: pd.DataFrame, context: di
 
 
 def point_claims(point: str, cells: pd.DataFrame, steps: pd.DataFrame, reported: dict,
-                 n_resamples: int = inference.N_RESAMPLES, seed: int = 0, context: dict | None = None
-                 ) -> pd.DataFrame:
+                 n_resamples: int = inference.N_RESAMPLES, seed: int = 0, context: dict | None = None,
+                 matched: tuple = ()) -> pd.DataFrame:
     """Every claim's estimand at one point: one row each, columns ``COLUMNS``.
+
+    The claims in ``matched`` (the environment was chosen to match them) get the verdict
+    ``MATCHED`` instead of their four-level one.
 
     ``cells`` and ``steps`` are the collected frames of the point (``analysis``),
     ``reported`` is paper/reported.yaml, ``context`` may give ``n_robots`` and
@@ -413,7 +418,7 @@ def point_claims(point: str, cells: pd.DataFrame, steps: pd.DataFrame, reported:
         paper, estimate, replicates = values[0], values[1], values[2:]
         low, high = (commit(bound, part.unit) for bound in inference.percentile_ci(estimate, replicates))
         paper_value = None if math.isnan(paper) else float(paper)
-        level = verdict(estimate, low, high, paper_value, part.side, part.strict)
+        level = MATCHED if part.claim in matched else verdict(estimate, low, high, paper_value, part.side, part.strict)
         p = np.nan
         if level != NOT_EVALUABLE and part.side != 0:
             p = part.p if part.p is not None else inference.bootstrap_p(replicates, part.side, part.strict)
