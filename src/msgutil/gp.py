@@ -17,7 +17,8 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from scipy.linalg import LinAlgError, cholesky, solve_triangular
+from scipy.linalg import LinAlgError, cholesky
+from scipy.linalg.lapack import dtrtrs
 from scipy.sparse.linalg import LinearOperator, cg
 
 # Relative residual at which the pooled model's conjugate-gradient solve stops.
@@ -56,15 +57,34 @@ class Lattice:
         self.hyper = hyper
         self.Kx = _rbf_1d(self.x_m, self.x_m, hyper.length_scale_m)
         self.Ky = _rbf_1d(self.y_m, self.y_m, hyper.length_scale_m)
+        self._s2_ky = hyper.signal_var * self.Ky  # (ny, ny): s^2 Ky, gathered by ``kernel``
 
     @property
     def shape(self) -> tuple[int, int]:
         return len(self.y_m), len(self.x_m)
 
     def kernel(self, rows_a, cols_a, rows_b, cols_b) -> np.ndarray:
-        """Cross-covariance (len(a), len(b)) between lattice points a and b."""
-        s2 = self.hyper.signal_var
-        return s2 * self.Ky[np.ix_(rows_a, rows_b)] * self.Kx[np.ix_(cols_a, cols_b)]
+        """Cross-covariance (len(a), len(b)) between lattice points a and b.
+
+        Gathers columns, then rows (two ``take`` calls are much faster than
+        ``np.ix_``); the entries are s^2 Ky[r, r'] * Kx[c, c'] either way.
+        """
+        return self._s2_ky.take(rows_b, 1).take(rows_a, 0) * self.Kx.take(cols_b, 1).take(cols_a, 0)
+
+
+def _solve_lower(corner: np.ndarray, b: np.ndarray, trans: int = 0) -> np.ndarray:
+    """corner^-1 b (trans 0) or corner^-T b (trans 1) for lower-triangular corner (m, m), b (m,) or (m, p).
+
+    The LAPACK trtrs call that scipy.linalg.solve_triangular(..., lower=True,
+    check_finite=False) makes, without its per-call validation and dispatch.
+    """
+    if corner.flags.f_contiguous:
+        x, info = dtrtrs(corner, b, lower=1, trans=trans)
+    else:  # trtrs expects Fortran order: solve the transposed system, as scipy does
+        x, info = dtrtrs(corner.T, b, lower=0, trans=1 - trans)
+    if info:
+        raise LinAlgError(f"singular matrix: resolution failed at diagonal {info - 1}")
+    return x
 
 
 def _rbf_1d(a: np.ndarray, b: np.ndarray, length_scale: float) -> np.ndarray:
@@ -150,9 +170,7 @@ class LatticeGP:
         for lower, corner in self.blocks:
             start, stop = lower.shape[1], lower.shape[1] + len(corner)
             if start >= done:
-                out[start:stop] = solve_triangular(
-                    corner, rhs[start - done:stop - done] - lower @ out[:start], lower=True, check_finite=False
-                )
+                out[start:stop] = _solve_lower(corner, rhs[start - done:stop - done] - lower @ out[:start])
         return out
 
     def whitened(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
@@ -214,7 +232,7 @@ class LatticeGP:
             np.concatenate([self.cols, cols]),
             np.concatenate([self.y, y]),
             self.blocks + ((np.ascontiguousarray(cross.T), corner),),
-            np.concatenate([self.white, solve_triangular(corner, resid, lower=True, check_finite=False)]),
+            np.concatenate([self.white, _solve_lower(corner, resid)]),
             ancestors=((self._whitened,) + self._ancestor_whitened)[:ANCESTOR_MEMOS],
         )
 
@@ -225,9 +243,7 @@ class LatticeGP:
         pending = np.zeros(self.n)  # sum over later blocks c of L[c, :]^T alpha_c
         for lower, corner in reversed(self.blocks):
             start, stop = lower.shape[1], lower.shape[1] + len(corner)
-            alpha[start:stop] = solve_triangular(
-                corner, self.white[start:stop] - pending[start:stop], lower=True, trans="T", check_finite=False
-            )
+            alpha[start:stop] = _solve_lower(corner, self.white[start:stop] - pending[start:stop], trans=1)
             pending[:start] += lower.T @ alpha[start:stop]
         return alpha
 

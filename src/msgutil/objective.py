@@ -34,8 +34,12 @@ def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
     spread = np.std(values, ddof=1)
     bandwidth = spread * n ** (-1.0 / 5.0)
     at = np.quantile(values, q)
-    z = (at[:, None] - values[None, :]) / bandwidth
-    density = np.exp(-0.5 * z * z).sum(axis=1) * (INV_SQRT_2PI / (n * bandwidth))
+    z = np.subtract.outer(at, values)  # (|Q|, n)
+    z /= bandwidth
+    kernel = np.multiply(z, -0.5)  # exp(-0.5 z z) evaluated in place, in the same order
+    kernel *= z
+    np.exp(kernel, out=kernel)
+    density = kernel.sum(axis=1) * (INV_SQRT_2PI / (n * bandwidth))
     if not (density > 0).all():
         bad = ~(density > 0)
         raise NumericalError(

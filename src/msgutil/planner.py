@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from msgutil.gp import LatticeGP
@@ -72,9 +74,13 @@ def best_moves(gp: LatticeGP, cell, grid: Grid, objective: Objective, tie_rtol: 
     if not candidates:
         return [tuple(cell)]
     scores = planning_scores(gp, candidates, grid, objective)
-    best = scores.max()
-    tied = np.isclose(scores, best, rtol=tie_rtol, atol=0.0)
-    return [c for c, t in zip(candidates, tied) if t]
+    best = float(scores.max())
+    return [c for c, s in zip(candidates, scores.tolist()) if _is_close(s, best, tie_rtol)]
+
+
+def _is_close(score: float, best: float, rtol: float) -> bool:
+    """np.isclose(score, best, rtol=rtol, atol=0.0) on two floats, without its array set-up."""
+    return (abs(score - best) <= rtol * abs(best) and math.isfinite(best)) or score == best
 
 
 def plan(gp: LatticeGP, cell, grid: Grid, objective: Objective, tie_rtol: float, rng) -> tuple[int, int]:
