@@ -92,12 +92,18 @@ def _rbf_1d(a: np.ndarray, b: np.ndarray, length_scale: float) -> np.ndarray:
     return np.exp(-0.5 * (diff / length_scale) ** 2)
 
 
+def _unique_inverse(index: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """np.unique(index, return_inverse=True) for lattice indices index (n,) >= 0, by counting instead of sorting."""
+    present = np.bincount(index) > 0
+    return np.flatnonzero(present), (np.cumsum(present) - 1)[index]
+
+
 class Scatter:
     """Lattice points (rows, cols: (n,)) as positions in the grid of their used rows R and columns C."""
 
     def __init__(self, rows: np.ndarray, cols: np.ndarray):
-        self.used_rows, row_pos = np.unique(rows, return_inverse=True)
-        self.used_cols, col_pos = np.unique(cols, return_inverse=True)
+        self.used_rows, row_pos = _unique_inverse(rows)
+        self.used_cols, col_pos = _unique_inverse(cols)
         self.shape = (len(self.used_rows), len(self.used_cols))
         self.flat = np.ravel_multi_index((row_pos, col_pos), self.shape)
 

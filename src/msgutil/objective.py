@@ -33,7 +33,7 @@ def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
         return np.zeros(len(q))  # (np.std of a constant array can be ~1e-17, not 0)
     spread = np.std(values, ddof=1)
     bandwidth = spread * n ** (-1.0 / 5.0)
-    at = np.quantile(values, q)
+    at = _quantiles(values, q)
     z = np.subtract.outer(at, values)  # (|Q|, n)
     z /= bandwidth
     kernel = np.multiply(z, -0.5)  # exp(-0.5 z z) evaluated in place, in the same order
@@ -48,6 +48,38 @@ def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
             "the quantile standard error would be infinite"
         )
     return np.sqrt(q * (1.0 - q) / n) / density
+
+
+def _quantiles(values: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """(|Q|,) np.quantile(values (n,), q) with the default linear method, bit for bit.
+
+    np.quantile selects its order statistics x_(k), x_(k+1) around each virtual
+    index (n - 1) q in one multi-kth partition, which numpy runs as one selection
+    per index over the whole array. Here each x_(k), in ascending k, is selected
+    only among the values above the previous one, and x_(k+1) is the minimum of
+    the values above x_(k). The interpolation is numpy's, a + (b - a) g, or
+    b - (b - a) (1 - g) where g >= 0.5, and so are its bounds and its NaN result.
+    (Equal values can land in another order, which only a signed zero could show.)
+    """
+    n = len(values)
+    virtual = (n - 1) * q
+    prev = np.floor(virtual)
+    after = prev + 1
+    prev[virtual >= n - 1] = after[virtual >= n - 1] = n - 1
+    prev[virtual < 0] = after[virtual < 0] = 0
+    prev, after = prev.astype(np.intp), after.astype(np.intp)
+    x = values.copy()
+    start = 0
+    for k in np.unique(prev).tolist():
+        x[start:].partition(k - start)
+        start = k + 1
+    if np.isnan(x[-1]):  # NaNs sort last in every partition, so any NaN ends up at x[-1]
+        return np.full(len(q), np.nan)
+    a = x[prev]
+    b = np.array([x[k + 1:].min() if k != j else x[k] for k, j in zip(prev.tolist(), after.tolist())])
+    gamma = virtual - prev
+    diff = b - a
+    return np.where(gamma >= 0.5, b - diff * (1 - gamma), a + diff * gamma)
 
 
 class Objective:
