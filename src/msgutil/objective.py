@@ -19,6 +19,10 @@ import numpy as np
 from msgutil.gp import LatticeGP, NumericalError
 
 INV_SQRT_2PI = 1.0 / np.sqrt(2.0 * np.pi)
+# exp(w) is below the smallest normal double (np.finfo(float).tiny = 2.2251e-308) for
+# every w < EXP_TINY_BELOW (exp(-708.4) = 2.2171e-308); numpy computes such subnormal or
+# zero results one at a time, about a hundred times slower than the vectorised exponentials.
+EXP_TINY_BELOW = -708.4
 
 
 def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
@@ -33,13 +37,9 @@ def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
         return np.zeros(len(q))  # (np.std of a constant array can be ~1e-17, not 0)
     spread = np.std(values, ddof=1)
     bandwidth = spread * n ** (-1.0 / 5.0)
-    at = _quantiles(values, q)
-    z = np.subtract.outer(at, values)  # (|Q|, n)
-    z /= bandwidth
-    kernel = np.multiply(z, -0.5)  # exp(-0.5 z z) evaluated in place, in the same order
-    kernel *= z
-    np.exp(kernel, out=kernel)
-    density = kernel.sum(axis=1) * (INV_SQRT_2PI / (n * bandwidth))
+    at = np.quantile(values, q)
+    sums = np.array([_kernel_sum(a, values, bandwidth) for a in at.tolist()])
+    density = sums * (INV_SQRT_2PI / (n * bandwidth))
     if not (density > 0).all():
         bad = ~(density > 0)
         raise NumericalError(
@@ -50,36 +50,34 @@ def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
     return np.sqrt(q * (1.0 - q) / n) / density
 
 
-def _quantiles(values: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """(|Q|,) np.quantile(values (n,), q) with the default linear method, bit for bit.
+def _kernel_sum(at: float, values: np.ndarray, bandwidth: float) -> float:
+    """sum of exp(-0.5 z z), z = (at - values) / bandwidth, over values (n,), bit for bit.
 
-    np.quantile selects its order statistics x_(k), x_(k+1) around each virtual
-    index (n - 1) q in one multi-kth partition, which numpy runs as one selection
-    per index over the whole array. Here each x_(k), in ascending k, is selected
-    only among the values above the previous one, and x_(k+1) is the minimum of
-    the values above x_(k). The interpolation is numpy's, a + (b - a) g, or
-    b - (b - a) (1 - g) where g >= 0.5, and so are its bounds and its NaN result.
-    (Equal values can land in another order, which only a signed zero could show.)
+    One quantile at a time keeps the temporaries at n values, which the
+    allocator reuses (|Q| n values are fresh pages on every call). The terms
+    where -0.5 z z < EXP_TINY_BELOW are first set to 0 and then to
+    np.finfo(float).tiny, bounds of their true values: rounded addition is
+    monotone and both sums take numpy's pairwise order over the same array, so
+    when they agree they equal the sum of the true terms; otherwise those terms
+    are computed.
     """
-    n = len(values)
-    virtual = (n - 1) * q
-    prev = np.floor(virtual)
-    after = prev + 1
-    prev[virtual >= n - 1] = after[virtual >= n - 1] = n - 1
-    prev[virtual < 0] = after[virtual < 0] = 0
-    prev, after = prev.astype(np.intp), after.astype(np.intp)
-    x = values.copy()
-    start = 0
-    for k in np.unique(prev).tolist():
-        x[start:].partition(k - start)
-        start = k + 1
-    if np.isnan(x[-1]):  # NaNs sort last in every partition, so any NaN ends up at x[-1]
-        return np.full(len(q), np.nan)
-    a = x[prev]
-    b = np.array([x[k + 1:].min() if k != j else x[k] for k, j in zip(prev.tolist(), after.tolist())])
-    gamma = virtual - prev
-    diff = b - a
-    return np.where(gamma >= 0.5, b - diff * (1 - gamma), a + diff * gamma)
+    z = np.subtract(at, values)
+    z /= bandwidth
+    w = np.multiply(z, -0.5)  # -0.5 z z in place, in the same order
+    w *= z
+    tiny = np.flatnonzero(w < EXP_TINY_BELOW)
+    if not len(tiny):
+        return np.exp(w, out=w).sum()
+    arguments = w[tiny]
+    w[tiny] = 0.0
+    np.exp(w, out=w)
+    w[tiny] = 0.0
+    low = w.sum()
+    w[tiny] = np.finfo(float).tiny
+    if w.sum() == low:
+        return low
+    w[tiny] = np.exp(arguments)  # the bounds differ (or the sum is NaN): the true terms
+    return w.sum()
 
 
 class Objective:
