@@ -17,8 +17,8 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from scipy.linalg import LinAlgError, cholesky
-from scipy.linalg.lapack import dtrtrs
+from scipy.linalg import LinAlgError
+from scipy.linalg.lapack import dpotrf, dtrtrs
 from scipy.sparse.linalg import LinearOperator, cg
 
 # Relative residual at which the pooled model's conjugate-gradient solve stops.
@@ -85,6 +85,17 @@ def _solve_lower(corner: np.ndarray, b: np.ndarray, trans: int = 0) -> np.ndarra
     if info:
         raise LinAlgError(f"singular matrix: resolution failed at diagonal {info - 1}")
     return x
+
+
+def _cholesky_lower(a: np.ndarray) -> np.ndarray:
+    """(m, m) lower Cholesky factor of a (m, m): the LAPACK potrf call of
+    scipy.linalg.cholesky(a, lower=True, check_finite=False), without its per-call checks."""
+    factor, info = dpotrf(a, lower=1, clean=1)
+    if info > 0:
+        raise LinAlgError(f"{info}-th leading minor of the array is not positive definite")
+    if info < 0:
+        raise ValueError(f'LAPACK reported an illegal value in {-info}-th argument on entry to "POTRF".')
+    return factor
 
 
 def _rbf_1d(a: np.ndarray, b: np.ndarray, length_scale: float) -> np.ndarray:
@@ -224,7 +235,7 @@ class LatticeGP:
         k_new = lat.kernel(rows, cols, rows, cols) + hyp.noise_var * np.eye(len(y))
         cross = np.hstack(self.whitened_sets([(r, c) for r, c, _ in parts]))  # (n, m) = L^-1 K(X, new)
         try:
-            corner = cholesky(k_new - cross.T @ cross, lower=True, check_finite=False)
+            corner = _cholesky_lower(k_new - cross.T @ cross)
         except LinAlgError as err:
             raise NumericalError(
                 f"GP: the covariance of {len(y)} new observations given {self.n} is not positive "
