@@ -78,6 +78,15 @@ class Teammate(Knowledge):
     def __init__(self, cell: tuple[int, int], model: LatticeGP):
         super().__init__(model)
         self.cell = cell
+        self._greedy = None  # (ctx, model, cell, best moves) of the last ``greedy_moves``
+
+    def greedy_moves(self, ctx: Context) -> list[tuple[int, int]]:
+        """``best_moves`` of the believed model from the believed cell, reused while neither changes."""
+        model = self.model
+        memo = self._greedy
+        if memo is None or memo[0] is not ctx or memo[1] is not model or memo[2] != self.cell:
+            memo = self._greedy = (ctx, model, self.cell, best_moves(model, self.cell, ctx.grid, ctx.objective, ctx.tie_rtol))
+        return memo[3]
 
 
 @dataclass(frozen=True)
@@ -104,7 +113,7 @@ def action(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) ->
     """
     if mate.model.n == 0:
         return math.inf
-    without = best_moves(mate.model, mate.cell, ctx.grid, ctx.objective, ctx.tie_rtol)
+    without = mate.greedy_moves(ctx)
     with_msg = best_moves(msg.added_to(mate.model), mate.cell, ctx.grid, ctx.objective, ctx.tie_rtol)
     if without != with_msg:
         return math.inf
