@@ -55,29 +55,32 @@ def _kernel_sum(at: float, values: np.ndarray, bandwidth: float) -> float:
 
     One quantile at a time keeps the temporaries at n values, which the
     allocator reuses (|Q| n values are fresh pages on every call). The terms
-    where -0.5 z z < EXP_TINY_BELOW are first set to 0 and then to
-    np.finfo(float).tiny, bounds of their true values: rounded addition is
+    where -0.5 z z < EXP_TINY_BELOW are summed as 0 and as exp(-700) (a fast,
+    normal exponential), bounds of their true values: rounded addition is
     monotone and both sums take numpy's pairwise order over the same array, so
-    when they agree they equal the sum of the true terms; otherwise those terms
-    are computed.
+    when they agree they equal the sum of the true terms; otherwise the terms
+    are computed in full.
     """
+    w = _exponents(at, values, bandwidth)
+    tiny = w < EXP_TINY_BELOW
+    if not tiny.any():
+        return np.exp(w, out=w).sum()
+    np.copyto(w, -700.0, where=tiny)
+    high = np.exp(w, out=w).sum()
+    np.copyto(w, 0.0, where=tiny)
+    low = w.sum()
+    if low == high:
+        return low
+    return np.exp(_exponents(at, values, bandwidth)).sum()  # the bounds differ (or the sum is NaN)
+
+
+def _exponents(at: float, values: np.ndarray, bandwidth: float) -> np.ndarray:
+    """(n,) -0.5 z z with z = (at - values) / bandwidth, in place but in the original order of operations."""
     z = np.subtract(at, values)
     z /= bandwidth
-    w = np.multiply(z, -0.5)  # -0.5 z z in place, in the same order
+    w = np.multiply(z, -0.5)
     w *= z
-    tiny = np.flatnonzero(w < EXP_TINY_BELOW)
-    if not len(tiny):
-        return np.exp(w, out=w).sum()
-    arguments = w[tiny]
-    w[tiny] = 0.0
-    np.exp(w, out=w)
-    w[tiny] = 0.0
-    low = w.sum()
-    w[tiny] = np.finfo(float).tiny
-    if w.sum() == low:
-        return low
-    w[tiny] = np.exp(arguments)  # the bounds differ (or the sum is NaN): the true terms
-    return w.sum()
+    return w
 
 
 class Objective:
