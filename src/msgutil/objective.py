@@ -37,7 +37,7 @@ def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
         return np.zeros(len(q))  # (np.std of a constant array can be ~1e-17, not 0)
     spread = np.std(values, ddof=1)
     bandwidth = spread * n ** (-1.0 / 5.0)
-    at = np.quantile(values, q)
+    at = _quantiles(values, q)
     sums = np.array([_kernel_sum(a, values, bandwidth) for a in at.tolist()])
     density = sums * (INV_SQRT_2PI / (n * bandwidth))
     if not (density > 0).all():
@@ -48,6 +48,33 @@ def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
             "the quantile standard error would be infinite"
         )
     return np.sqrt(q * (1.0 - q) / n) / density
+
+
+def _quantiles(values: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """(|Q|,) np.quantile(values (n,), q) with the default linear method, bit for bit.
+
+    numpy partitions a copy at the order statistics x_(k), x_(k+1) around each
+    virtual index (n - 1) q and also at 0 and n - 1 (to find NaNs); the last two
+    cost a third of the time and are left out: a NaN sorts last, so one is
+    present iff it is at or beyond the last partition index. The bounds and the
+    interpolation a + (b - a) g, or b - (b - a) (1 - g) where g >= 0.5, are numpy's.
+    """
+    n = len(values)
+    virtual = (n - 1) * q
+    prev = np.floor(virtual)
+    after = prev + 1
+    prev[virtual >= n - 1] = after[virtual >= n - 1] = n - 1
+    prev[virtual < 0] = after[virtual < 0] = 0
+    prev, after = prev.astype(np.intp), after.astype(np.intp)
+    kth = np.unique(np.concatenate([prev, after]))
+    x = values.copy()
+    x.partition(kth)
+    if np.isnan(x[kth[-1]:]).any():
+        return np.full(len(q), np.nan)
+    gamma = virtual - prev
+    a, b = x[prev], x[after]
+    diff = b - a
+    return np.where(gamma >= 0.5, b - diff * (1 - gamma), a + diff * gamma)
 
 
 def _kernel_sum(at: float, values: np.ndarray, bandwidth: float) -> float:
