@@ -214,9 +214,10 @@ class LatticeGP:
         if missing:
             rows, cols = (np.concatenate(parts) for parts in zip(*missing.values()))
             solved = self._forward(rows, cols)
-            ends = np.cumsum([len(r) for r, _ in missing.values()])
-            for key, part in zip(missing, np.split(solved, ends[:-1], axis=1)):
-                self._whitened[key] = part
+            start = 0
+            for key, (part_rows, _) in missing.items():  # column views, as np.split gives
+                self._whitened[key] = solved[:, start:start + len(part_rows)]
+                start += len(part_rows)
         return [self._whitened[key] for key in keys]
 
     def extend(self, rows: np.ndarray, cols: np.ndarray, y: np.ndarray) -> LatticeGP:
