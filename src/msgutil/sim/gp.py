@@ -17,7 +17,8 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from scipy.linalg import LinAlgError, cholesky, solve_triangular
+from scipy.linalg import LinAlgError
+from scipy.linalg.lapack import dpotrf, dtrtrs
 from scipy.sparse.linalg import LinearOperator, cg
 
 # Relative residual at which the pooled model's conjugate-gradient solve stops.
@@ -56,15 +57,45 @@ class Lattice:
         self.hyper = hyper
         self.Kx = _rbf_1d(self.x_m, self.x_m, hyper.length_scale_m)
         self.Ky = _rbf_1d(self.y_m, self.y_m, hyper.length_scale_m)
+        self._s2_ky = hyper.signal_var * self.Ky  # (ny, ny): s^2 Ky, gathered by ``kernel``
 
     @property
     def shape(self) -> tuple[int, int]:
         return len(self.y_m), len(self.x_m)
 
     def kernel(self, rows_a, cols_a, rows_b, cols_b) -> np.ndarray:
-        """Cross-covariance (len(a), len(b)) between lattice points a and b."""
-        s2 = self.hyper.signal_var
-        return s2 * self.Ky[np.ix_(rows_a, rows_b)] * self.Kx[np.ix_(cols_a, cols_b)]
+        """Cross-covariance (len(a), len(b)) between lattice points a and b.
+
+        Gathers columns, then rows (two ``take`` calls are much faster than
+        ``np.ix_``); the entries are s^2 Ky[r, r'] * Kx[c, c'] either way.
+        """
+        return self._s2_ky.take(rows_b, 1).take(rows_a, 0) * self.Kx.take(cols_b, 1).take(cols_a, 0)
+
+
+def _solve_lower(corner: np.ndarray, b: np.ndarray, trans: int = 0) -> np.ndarray:
+    """corner^-1 b (trans 0) or corner^-T b (trans 1) for lower-triangular corner (m, m), b (m,) or (m, p).
+
+    The LAPACK trtrs call that scipy.linalg.solve_triangular(..., lower=True,
+    check_finite=False) makes, without its per-call validation and dispatch.
+    """
+    if corner.flags.f_contiguous:
+        x, info = dtrtrs(corner, b, lower=1, trans=trans)
+    else:  # trtrs expects Fortran order: solve the transposed system, as scipy does
+        x, info = dtrtrs(corner.T, b, lower=0, trans=1 - trans)
+    if info:
+        raise LinAlgError(f"singular matrix: resolution failed at diagonal {info - 1}")
+    return x
+
+
+def _cholesky_lower(a: np.ndarray) -> np.ndarray:
+    """(m, m) lower Cholesky factor of a (m, m): the LAPACK potrf call of
+    scipy.linalg.cholesky(a, lower=True, check_finite=False), without its per-call checks."""
+    factor, info = dpotrf(a, lower=1, clean=1)
+    if info > 0:
+        raise LinAlgError(f"{info}-th leading minor of the array is not positive definite")
+    if info < 0:
+        raise ValueError(f'LAPACK reported an illegal value in {-info}-th argument on entry to "POTRF".')
+    return factor
 
 
 def _rbf_1d(a: np.ndarray, b: np.ndarray, length_scale: float) -> np.ndarray:
@@ -72,12 +103,18 @@ def _rbf_1d(a: np.ndarray, b: np.ndarray, length_scale: float) -> np.ndarray:
     return np.exp(-0.5 * (diff / length_scale) ** 2)
 
 
+def _unique_inverse(index: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """np.unique(index, return_inverse=True) for lattice indices index (n,) >= 0, by counting instead of sorting."""
+    present = np.bincount(index) > 0
+    return np.flatnonzero(present), (np.cumsum(present) - 1)[index]
+
+
 class Scatter:
     """Lattice points (rows, cols: (n,)) as positions in the grid of their used rows R and columns C."""
 
     def __init__(self, rows: np.ndarray, cols: np.ndarray):
-        self.used_rows, row_pos = np.unique(rows, return_inverse=True)
-        self.used_cols, col_pos = np.unique(cols, return_inverse=True)
+        self.used_rows, row_pos = _unique_inverse(rows)
+        self.used_cols, col_pos = _unique_inverse(cols)
         self.shape = (len(self.used_rows), len(self.used_cols))
         self.flat = np.ravel_multi_index((row_pos, col_pos), self.shape)
 
@@ -150,9 +187,7 @@ class LatticeGP:
         for lower, corner in self.blocks:
             start, stop = lower.shape[1], lower.shape[1] + len(corner)
             if start >= done:
-                out[start:stop] = solve_triangular(
-                    corner, rhs[start - done:stop - done] - lower @ out[:start], lower=True, check_finite=False
-                )
+                out[start:stop] = _solve_lower(corner, rhs[start - done:stop - done] - lower @ out[:start])
         return out
 
     def whitened(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
@@ -179,9 +214,10 @@ class LatticeGP:
         if missing:
             rows, cols = (np.concatenate(parts) for parts in zip(*missing.values()))
             solved = self._forward(rows, cols)
-            ends = np.cumsum([len(r) for r, _ in missing.values()])
-            for key, part in zip(missing, np.split(solved, ends[:-1], axis=1)):
-                self._whitened[key] = part
+            start = 0
+            for key, (part_rows, _) in missing.items():  # column views, as np.split gives
+                self._whitened[key] = solved[:, start:start + len(part_rows)]
+                start += len(part_rows)
         return [self._whitened[key] for key in keys]
 
     def extend(self, rows: np.ndarray, cols: np.ndarray, y: np.ndarray) -> LatticeGP:
@@ -200,7 +236,7 @@ class LatticeGP:
         k_new = lat.kernel(rows, cols, rows, cols) + hyp.noise_var * np.eye(len(y))
         cross = np.hstack(self.whitened_sets([(r, c) for r, c, _ in parts]))  # (n, m) = L^-1 K(X, new)
         try:
-            corner = cholesky(k_new - cross.T @ cross, lower=True, check_finite=False)
+            corner = _cholesky_lower(k_new - cross.T @ cross)
         except LinAlgError as err:
             raise NumericalError(
                 f"GP: the covariance of {len(y)} new observations given {self.n} is not positive "
@@ -214,7 +250,7 @@ class LatticeGP:
             np.concatenate([self.cols, cols]),
             np.concatenate([self.y, y]),
             self.blocks + ((np.ascontiguousarray(cross.T), corner),),
-            np.concatenate([self.white, solve_triangular(corner, resid, lower=True, check_finite=False)]),
+            np.concatenate([self.white, _solve_lower(corner, resid)]),
             ancestors=((self._whitened,) + self._ancestor_whitened)[:ANCESTOR_MEMOS],
         )
 
@@ -225,9 +261,7 @@ class LatticeGP:
         pending = np.zeros(self.n)  # sum over later blocks c of L[c, :]^T alpha_c
         for lower, corner in reversed(self.blocks):
             start, stop = lower.shape[1], lower.shape[1] + len(corner)
-            alpha[start:stop] = solve_triangular(
-                corner, self.white[start:stop] - pending[start:stop], lower=True, trans="T", check_finite=False
-            )
+            alpha[start:stop] = _solve_lower(corner, self.white[start:stop] - pending[start:stop], trans=1)
             pending[:start] += lower.T @ alpha[start:stop]
         return alpha
 
