@@ -95,6 +95,10 @@ def build_report(reported: dict, table: pd.DataFrame, stats: dict, context: dict
         "## Table I as reported in the paper",
         "",
         table_markdown(reported_table(reported)),
+        "The paper prints one RMSE number per method, headed \"Median RMSE Increase\"; its text calls "
+        "Action's a decrease in mean RMSE. The Mean RMSE Increase column repeats the printed numbers as the "
+        "paper's values under that reading (docs/interpretations.md, \"Table I\").",
+        "",
         "## Table I regenerated",
         "",
         table_markdown(table),
