@@ -71,7 +71,7 @@ def collect_cells(root):
     """Every cell summary under ``<root>/cells`` (a run's output.dir) as one DataFrame, a row
     per cell (the collect stage's columns: method, quantile_set, seed, handshake, threshold,
     attempted, successful, rmse, ...)."""
-    from msgutil.stats.analysis import collect
+    from msgutil.experiment.collect import collect
 
     paths = sorted(Path(root, "cells").rglob("*.json"))
     if not paths:

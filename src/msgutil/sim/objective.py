@@ -19,6 +19,10 @@ import numpy as np
 from msgutil.sim.gp import LatticeGP, NumericalError
 
 INV_SQRT_2PI = 1.0 / np.sqrt(2.0 * np.pi)
+# exp(w) is below the smallest normal double (np.finfo(float).tiny = 2.2251e-308) for
+# every w < EXP_TINY_BELOW (exp(-708.4) = 2.2171e-308); numpy computes such subnormal or
+# zero results one at a time, about a hundred times slower than the vectorised exponentials.
+EXP_TINY_BELOW = -708.4
 
 
 def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
@@ -33,9 +37,9 @@ def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
         return np.zeros(len(q))  # (np.std of a constant array can be ~1e-17, not 0)
     spread = np.std(values, ddof=1)
     bandwidth = spread * n ** (-1.0 / 5.0)
-    at = np.quantile(values, q)
-    z = (at[:, None] - values[None, :]) / bandwidth
-    density = np.exp(-0.5 * z * z).sum(axis=1) * (INV_SQRT_2PI / (n * bandwidth))
+    at = _quantiles(values, q)
+    sums = np.array([_kernel_sum(a, values, bandwidth) for a in at.tolist()])
+    density = sums * (INV_SQRT_2PI / (n * bandwidth))
     if not (density > 0).all():
         bad = ~(density > 0)
         raise NumericalError(
@@ -44,6 +48,66 @@ def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
             "the quantile standard error would be infinite"
         )
     return np.sqrt(q * (1.0 - q) / n) / density
+
+
+def _quantiles(values: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """(|Q|,) np.quantile(values (n,), q) with the default linear method, bit for bit.
+
+    numpy partitions a copy at the order statistics x_(k), x_(k+1) around each
+    virtual index (n - 1) q and also at 0 and n - 1 (to find NaNs); the last two
+    cost a third of the time and are left out: a NaN sorts last, so one is
+    present iff it is at or beyond the last partition index. The bounds and the
+    interpolation a + (b - a) g, or b - (b - a) (1 - g) where g >= 0.5, are numpy's.
+    """
+    n = len(values)
+    virtual = (n - 1) * q
+    prev = np.floor(virtual)
+    after = prev + 1
+    prev[virtual >= n - 1] = after[virtual >= n - 1] = n - 1
+    prev[virtual < 0] = after[virtual < 0] = 0
+    prev, after = prev.astype(np.intp), after.astype(np.intp)
+    kth = np.unique(np.concatenate([prev, after]))
+    x = values.copy()
+    x.partition(kth)
+    if np.isnan(x[kth[-1]:]).any():
+        return np.full(len(q), np.nan)
+    gamma = virtual - prev
+    a, b = x[prev], x[after]
+    diff = b - a
+    return np.where(gamma >= 0.5, b - diff * (1 - gamma), a + diff * gamma)
+
+
+def _kernel_sum(at: float, values: np.ndarray, bandwidth: float) -> float:
+    """sum of exp(-0.5 z z), z = (at - values) / bandwidth, over values (n,), bit for bit.
+
+    One quantile at a time keeps the temporaries at n values, which the
+    allocator reuses (|Q| n values are fresh pages on every call). The terms
+    where -0.5 z z < EXP_TINY_BELOW are summed as 0 and as exp(-700) (a fast,
+    normal exponential), bounds of their true values: rounded addition is
+    monotone and both sums take numpy's pairwise order over the same array, so
+    when they agree they equal the sum of the true terms; otherwise the terms
+    are computed in full.
+    """
+    w = _exponents(at, values, bandwidth)
+    tiny = w < EXP_TINY_BELOW
+    if not tiny.any():
+        return np.exp(w, out=w).sum()
+    np.copyto(w, -700.0, where=tiny)
+    high = np.exp(w, out=w).sum()
+    np.copyto(w, 0.0, where=tiny)
+    low = w.sum()
+    if low == high:
+        return low
+    return np.exp(_exponents(at, values, bandwidth)).sum()  # the bounds differ (or the sum is NaN)
+
+
+def _exponents(at: float, values: np.ndarray, bandwidth: float) -> np.ndarray:
+    """(n,) -0.5 z z with z = (at - values) / bandwidth, in place but in the original order of operations."""
+    z = np.subtract(at, values)
+    z /= bandwidth
+    w = np.multiply(z, -0.5)
+    w *= z
+    return w
 
 
 class Objective:

@@ -18,15 +18,15 @@ from __future__ import annotations
 
 import json
 import math
+import warnings
 
 import numpy as np
 import pandas as pd
 
-from msgutil.experiment.cells import CELL_KEYS, read_json
+from msgutil.experiment.cells import CELL_KEYS
 from msgutil.files import atomic_path, write_text
 from msgutil.numerics import commit, paired_difference
 from msgutil.sim.controls import random_probability
-from msgutil.sim.mission import check_counts
 from msgutil.sim.utility import UTILITIES
 
 METHODS = tuple(UTILITIES)  # registry order: action, always, ego_reward, never, reward
@@ -48,7 +48,12 @@ TABLE_COLUMNS = [
     "successful_sd",
     "successful_median_decrease_pct",
     "rmse_median_increase_pct",
+    "rmse_mean_increase_pct",
+    "rmse_changed_share_pct",
 ]
+# The two readings of the paper's RMSE comparison (docs/interpretations.md, "Table I"):
+# Table I's "median" (of the paired % changes) and the text's "mean" (% change of the mean RMSE).
+RMSE_READINGS = {"median": "rmse_median_increase_pct", "mean": "rmse_mean_increase_pct"}
 ZERO_METHODS = ("wilcox", "zsplit")
 HEADLINE_ZERO_METHOD = "wilcox"
 # Units (msgutil.numerics.UNITS) of the handshake statistics' JSON keys; other keys are RMSE differences.
@@ -111,14 +116,44 @@ def percent_change_vs_always(
     return _sort_by_method(pairs, PAIR_KEYS)
 
 
+def rmse_pairs(cells: pd.DataFrame) -> pd.DataFrame:
+    """``percent_change_vs_always`` of the RMSE, only the pairs with a defined change."""
+    pairs = percent_change_vs_always(cells, "rmse")
+    return pairs[np.isfinite(pairs["pct_change"].to_numpy(dtype=float))]
+
+
+def mean_change_pct(value, always, axis=None):
+    """100 (mean(value) / mean(always) - 1) over the finite pairs of ``value`` and ``always``
+    (same shape), along ``axis``; a tie of the two means (``numerics.paired_difference``) is 0."""
+    value, always = np.asarray(value, dtype=float), np.asarray(always, dtype=float)
+    paired = np.isfinite(value) & np.isfinite(always)
+    value, always = np.where(paired, value, np.nan), np.where(paired, always, np.nan)
+    with warnings.catch_warnings(), np.errstate(divide="ignore", invalid="ignore"):
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN resamples give NaN
+        mean_value, mean_always = np.nanmean(value, axis=axis), np.nanmean(always, axis=axis)
+        return 100.0 * paired_difference(mean_value, mean_always) / mean_always
+
+
+def changed_share_pct(pct_change, axis=None):
+    """Percentage of the finite ``pct_change`` values that are not 0 (ties are 0), along ``axis``."""
+    pct_change = np.asarray(pct_change, dtype=float)
+    changed = np.where(np.isfinite(pct_change), (pct_change != 0).astype(float), np.nan)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return 100.0 * np.nanmean(changed, axis=axis)
+
+
 def table_one(cells: pd.DataFrame) -> pd.DataFrame:
     """The paper's Table I from the no-handshake cells.
 
     Index ``method`` (display names, paper order, only methods present); columns
     ``TABLE_COLUMNS``. Mean and sample sd (ddof=1) are over all (set, seed) cells
     of a method; each ``*_median_*_pct`` is the median over (set, seed) pairs of the
-    per-pair percent change against Always (NaN changes skipped). Always's change
-    columns are NaN (the paper prints "--").
+    per-pair percent change against Always (NaN changes skipped);
+    ``rmse_mean_increase_pct`` is the percent change of the method's mean RMSE against
+    Always's over the same pairs (``mean_change_pct``) and ``rmse_changed_share_pct`` the
+    percentage of those pairs whose RMSE changed at all (``changed_share_pct``). Always's
+    change columns are NaN (the paper prints "--").
     """
     base = no_handshake(cells)
     order = method_order(base["method"])
@@ -135,6 +170,10 @@ def table_one(cells: pd.DataFrame) -> pd.DataFrame:
     for name, (col, decrease) in changes.items():
         medians = percent_change_vs_always(base, col, decrease).groupby("method")["pct_change"].median()
         table[name] = medians.reindex(order).astype(float)
+    pairs = rmse_pairs(base)
+    for method, rows in pairs.groupby("method"):
+        table.loc[method, "rmse_mean_increase_pct"] = mean_change_pct(rows["value"], rows["always"])
+        table.loc[method, "rmse_changed_share_pct"] = changed_share_pct(rows["pct_change"])
     table.index = pd.Index([DISPLAY_NAMES.get(m, m) for m in order], name="method")
     return table
 
@@ -145,7 +184,8 @@ def _paper_number(x: float) -> str:
 
 
 def format_table_cells(table: pd.DataFrame, percent: str = "%") -> pd.DataFrame:
-    """Table I as display strings in the paper's five columns; NaN shows as ``--``.
+    """Table I as display strings in the paper's five columns, then the text's mean RMSE
+    reading beside them; NaN shows as ``--``.
 
     ``percent`` is the percent sign to append (``"\\%"`` for LaTeX).
     """
@@ -165,6 +205,7 @@ def format_table_cells(table: pd.DataFrame, percent: str = "%") -> pd.DataFrame:
     out["Successful (μ, σ)"] = [pair(m, s) for m, s in zip(table["successful_mean"], table["successful_sd"])]
     out["Median Decrease (successful)"] = table["successful_median_decrease_pct"].map(pct)
     out["Median RMSE Increase"] = table["rmse_median_increase_pct"].map(pct)
+    out["Mean RMSE Increase"] = table["rmse_mean_increase_pct"].map(pct)  # the text's reading, beside
     return out
 
 
@@ -179,14 +220,15 @@ def table_markdown(table: pd.DataFrame) -> str:
 
 
 def table_latex(table: pd.DataFrame) -> str:
-    """Table I as a LaTeX ``tabular`` with the paper's layout (``c||cc|cc|c``)."""
+    """Table I as a LaTeX ``tabular`` with the paper's layout (``c||cc|cc|c``) and the
+    mean RMSE reading in a column of its own (``|c``)."""
     cells = format_table_cells(table, percent="\\%")
     lines = [
-        "\\begin{tabular}{c||cc|cc|c}",
+        "\\begin{tabular}{c||cc|cc|c|c}",
         "  \\textit{Method} & \\textit{Attempted} & \\textit{Median} & \\textit{Successful}"
-        " & \\textit{Median} & \\textit{Median} \\\\",
+        " & \\textit{Median} & \\textit{Median} & \\textit{Mean} \\\\",
         "   & \\textit{($\\mu, \\sigma$)} & \\textit{Decrease} & \\textit{($\\mu, \\sigma$)}"
-        " & \\textit{Decrease} & \\textit{RMSE Increase} \\\\",
+        " & \\textit{Decrease} & \\textit{RMSE Increase} & \\textit{RMSE Increase} \\\\",
         "  \\hline",
     ]
     for method, row in cells.iterrows():
@@ -350,83 +392,3 @@ def step_series(steps: pd.DataFrame) -> pd.DataFrame:
         .reset_index()
     )
     return _sort_by_method(series, ["step"])
-
-
-class CellFileError(ValueError):
-    """A cell file read back by ``collect`` is unreadable or inconsistent; the message names it."""
-
-
-# Summary keys ``collect`` uses and their JSON types (float also accepts an integer).
-CELL_SCHEMA = {
-    "method": str,
-    "quantile_set": str,
-    "seed": int,
-    "handshake": bool,
-    "threshold": float,
-    "attempted": int,
-    "successful": int,
-    "rmse": float,
-    "n_robots": int,
-    "budget": int,
-}
-STEP_COLUMNS = ["step", "robot", "row", "col", "utility", "sent", "attempted", "successful", "reached"]
-
-
-def _type_ok(value, kind) -> bool:
-    if isinstance(value, bool):
-        return kind is bool
-    return isinstance(value, (int, float) if kind is float else kind)
-
-
-def read_cell(json_path, steps_path) -> tuple[dict, pd.DataFrame]:
-    """(summary, steps frame) of one cell, validated; raises CellFileError naming the bad file.
-
-    Checks the summary's keys and types, a finite non-negative RMSE, the message counts
-    (``mission.check_counts``), and that the step log has N * B rows whose attempted and
-    successful sums equal the summary's (a hand-edited or truncated file fails).
-    """
-    try:
-        summary = read_json(json_path)
-    except (OSError, ValueError) as err:
-        raise CellFileError(f"{json_path}: not a readable cell summary ({err})") from None
-    if not isinstance(summary, dict):
-        raise CellFileError(f"{json_path}: a cell summary must be a JSON object")
-    for key, kind in CELL_SCHEMA.items():
-        if not _type_ok(summary.get(key), kind):
-            raise CellFileError(f"{json_path}: key {key!r} is {summary.get(key)!r}, expected a {kind.__name__}")
-    if not (math.isfinite(summary["rmse"]) and summary["rmse"] >= 0):
-        raise CellFileError(f"{json_path}: rmse {summary['rmse']!r} is not a finite non-negative number")
-    try:
-        check_counts(summary, summary["method"])
-    except RuntimeError as err:
-        raise CellFileError(f"{json_path}: {err}") from None
-    try:
-        frame = pd.read_csv(steps_path, keep_default_na=False, na_values=["", "nan", "NaN"], dtype={"reached": str})
-    except (OSError, ValueError) as err:
-        raise CellFileError(f"{steps_path}: not a readable step log ({' '.join(str(err).split())})") from None
-    missing = [c for c in STEP_COLUMNS if c not in frame.columns]
-    n_steps = summary["n_robots"] * summary["budget"]
-    if missing or len(frame) != n_steps:
-        raise CellFileError(
-            f"{steps_path}: expected {n_steps} steps with columns {', '.join(STEP_COLUMNS)}; "
-            f"found {len(frame)} rows" + (f", missing {', '.join(missing)}" if missing else "")
-        )
-    for key in ("attempted", "successful"):
-        total = pd.to_numeric(frame[key], errors="coerce").sum()
-        if total != summary[key]:
-            raise CellFileError(f"{steps_path}: its {key} steps sum to {total}, but {json_path} says {summary[key]}")
-    return summary, frame
-
-
-def collect(json_paths, steps_paths) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """(cells, steps): one row per cell and one row per (cell, step), in the given order.
-
-    Every cell is validated first (``read_cell``); a bad file raises CellFileError.
-    """
-    if len(json_paths) != len(steps_paths):
-        raise ValueError(f"{len(json_paths)} cell summaries but {len(steps_paths)} step logs")
-    cells = [read_cell(j, s) for j, s in zip(json_paths, steps_paths)]
-    summaries = [summary for summary, _ in cells]
-    cells_df = pd.DataFrame({key: [s[key] for s in summaries] for key in [*CELL_KEYS, "threshold", "attempted", "successful", "rmse"]})
-    frames = [frame.assign(**{key: summary[key] for key in CELL_KEYS})[CELL_KEYS + list(frame.columns)] for summary, frame in cells]
-    return cells_df, pd.concat(frames, ignore_index=True)

@@ -34,8 +34,8 @@ ENDPOINTS = ("always", "never")
 BELOW, NOT_BELOW, MIXED, UNTOLD = "below", "not below", "mixed", "cannot be told"
 # The RMSE readings of a frontier table: error column -> what it is (the ones present are used).
 READINGS = {
-    "rmse_change_pct": "median RMSE change vs Always",
-    "rmse_mean_change_pct": "mean RMSE change vs Always",
+    "rmse_change_pct": "median of paired RMSE changes vs Always",
+    "rmse_mean_change_pct": "change of the mean RMSE vs Always",
 }
 CLAIM = "beats_distance_equal_load"
 VERDICT_OF = {BELOW: DIRECTION_HOLDS, NOT_BELOW: CONTRADICTED, MIXED: INCONCLUSIVE, UNTOLD: INCONCLUSIVE}

@@ -17,7 +17,7 @@ from msgutil.numerics import commit_columns
 from msgutil.sim.controls import CONTROL_NAMES, family
 from msgutil.sim.utility import threshold_for
 from msgutil.stats import inference
-from msgutil.stats.analysis import DISPLAY_NAMES, no_handshake, method_order, percent_change_vs_always
+from msgutil.stats.analysis import DISPLAY_NAMES, method_order, no_handshake, rmse_pairs
 
 ENDPOINTS = ("always", "never")
 COLUMNS = [
@@ -30,8 +30,16 @@ COLUMNS = [
     "rmse_change_pct",
     "rmse_change_ci_low",
     "rmse_change_ci_high",
+    "rmse_mean_change_pct",
+    "rmse_mean_change_ci_low",
+    "rmse_mean_change_ci_high",
     "n_cells",
 ]
+# reading (analysis.RMSE_READINGS) -> its error column and CI columns
+ERROR_COLUMNS = {
+    "median": ("rmse_change_pct", "rmse_change_ci_low", "rmse_change_ci_high"),
+    "mean": ("rmse_mean_change_pct", "rmse_mean_change_ci_low", "rmse_mean_change_ci_high"),
+}
 LOAD_GRID_POINTS = 101  # loads at which two methods are compared (dominance)
 
 
@@ -40,21 +48,19 @@ def _row(method: str, own: pd.DataFrame, always: pd.DataFrame, boot: inference.S
     load, load_draws = inference.reduce_resampled(
         inference.seed_matrix(own, "attempted", ["quantile_set"], boot.seeds), boot, np.nanmean
     )
-    if method == "always":
-        error, error_draws = 0.0, np.zeros(len(boot.draws))
-    else:
-        pairs = percent_change_vs_always(pd.concat([own, always]), "rmse")
-        error, error_draws = inference.reduce_resampled(
-            inference.seed_matrix(pairs, "pct_change", ["quantile_set"], boot.seeds), boot, np.nanmedian
-        )
-    return {
+    row = {
         "method": method,
         "attempted_mean": load,
         **dict(zip(("attempted_ci_low", "attempted_ci_high"), inference.percentile_ci(load, load_draws))),
-        "rmse_change_pct": error,
-        **dict(zip(("rmse_change_ci_low", "rmse_change_ci_high"), inference.percentile_ci(error, error_draws))),
-        "n_cells": len(own),
     }
+    for reading, (column, low, high) in ERROR_COLUMNS.items():
+        if method == "always":
+            error, error_draws = 0.0, np.zeros(len(boot.draws))
+        else:
+            pairs = rmse_pairs(pd.concat([own, always]))
+            error, error_draws = inference.rmse_change(pairs, reading, boot)
+        row |= {column: error, **dict(zip((low, high), inference.percentile_ci(error, error_draws)))}
+    return row | {"n_cells": len(own)}
 
 
 def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_resamples: int, seed: int) -> pd.DataFrame:
@@ -62,8 +68,8 @@ def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_r
     collected cells), then every method of every ``sweep[percentile]`` frame (that
     percentile's collected cells) with its threshold ``threshold_for(method,
     thresholds[percentile])`` (that root's ``read_thresholds``). The random control's
-    rows (random_p<100 p> cells) are method ``random`` with T = 1 - p. Rows are sorted by method (paper order), then percentile. Every row is
-    evaluated on the same seed resamples. Loads and errors are at their committed resolution
+    rows (random_p<100 p> cells) are method ``random`` with T = 1 - p. Rows are sorted by
+    method (paper order), then percentile. Every row is evaluated on the same seed resamples. Loads and errors are at their committed resolution
     (``numerics.commit``); thresholds are the snapped ones.
     """
     base = no_handshake(point_cells)
@@ -81,7 +87,7 @@ def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_r
     rank = {m: i for i, m in enumerate(method_order(table["method"]))}
     ordered = table.assign(_rank=table["method"].map(rank)).sort_values(["_rank", "percentile"], kind="stable")
     ordered = commit_columns(ordered, ["attempted_mean", "attempted_ci_low", "attempted_ci_high"], "count")
-    ordered = commit_columns(ordered, ["rmse_change_pct", "rmse_change_ci_low", "rmse_change_ci_high"], "pct")
+    ordered = commit_columns(ordered, [c for columns in ERROR_COLUMNS.values() for c in columns], "pct")
     return ordered.drop(columns="_rank").reset_index(drop=True)
 
 
