@@ -152,7 +152,8 @@ def test_frontier_claims_one_per_utility_method_and_reading_with_no_paper_value(
     claims = controls.frontier_claims("default", table)
     assert sorted(claims["claim"]) == sorted([
         "beats_distance_equal_load_action", "beats_distance_equal_load_reward",
-        "beats_distance_equal_load_action_rmse_mean", "beats_distance_equal_load_reward_rmse_mean"])
+        "beats_distance_equal_load_action_mean", "beats_distance_equal_load_reward_mean"])
+    assert sorted(set(claims["reading"])) == ["mean", "median"]
     assert set(claims["verdict"]) == {"direction holds"} and claims["paper_value"].isna().all()
     text = controls.control_text(table, 120)
     assert text.count("\n") == 2 * 2 * 2 and "Random" in text and "Distance-only" in text

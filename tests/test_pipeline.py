@@ -274,6 +274,7 @@ def test_tiny_study_frontier_end_points(tiny_study):
     assert "load-accuracy frontier" in environments and "jasper" not in environments  # not points here
     assert "the utilities against the controls (equal load)" in environments
     claims = pd.read_csv(tiny_study / STUDY_OUT / "default/stats/frontier_claims.csv")
-    assert sorted(claims["claim"]) == [f"beats_distance_equal_load_{m}" for m in ("action", "ego_reward", "reward")]
+    expected = [f"beats_distance_equal_load_{m}{s}" for m in ("action", "ego_reward", "reward") for s in ("", "_mean")]
+    assert sorted(claims["claim"]) == sorted(expected)  # one per utility method and RMSE reading
     assert claims["paper_value"].isna().all()
     assert set(claims["verdict"]) <= {"direction holds", "inconclusive", "contradicted", "not evaluable"}

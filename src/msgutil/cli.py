@@ -13,7 +13,8 @@ from msgutil import config as config_mod
 from msgutil.experiment import cells as experiment
 from msgutil.data.field import Field
 from msgutil.config import DEFAULT_CONFIG, OUTPUT_FILES, output_path
-from msgutil.sim.utility import UTILITIES, threshold_for
+from msgutil.sim.controls import random_probability
+from msgutil.sim.utility import get_utility, threshold_for
 
 
 def _hyper(args, config):
@@ -28,7 +29,7 @@ def _hyper(args, config):
 def _threshold(args, config):
     if args.threshold is not None:
         return args.threshold
-    if args.method in ("always", "never"):
+    if args.method in ("always", "never") or random_probability(args.method) is not None:
         return threshold_for(args.method, {})
     path = args.thresholds or output_path(config, "thresholds")
     if Path(path).exists():
@@ -47,6 +48,10 @@ def simulate(args) -> int:
     sets = config["experiment"]["quantile_sets"]
     if args.quantiles not in sets:
         raise SystemExit(f"error: unknown quantile set {args.quantiles!r}; valid: {', '.join(sets)}")
+    try:
+        get_utility(args.method, config["experiment"]["custom_methods"])
+    except ValueError as err:
+        raise SystemExit(f"error: {err}") from None
     cell = experiment.Cell(args.method, args.quantiles, args.seed, args.handshake)
     with threadpool_limits(config["compute"]["blas_threads"]):
         result = experiment.run_mission_for(
@@ -66,7 +71,8 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     sim = sub.add_parser("simulate", help="run one method x quantile set x seed cell")
     sim.add_argument("--config", action="append", help=f"config YAML, repeatable (default {DEFAULT_CONFIG})")
-    sim.add_argument("--method", required=True, choices=sorted(UTILITIES))
+    sim.add_argument("--method", required=True,
+                     help="a paper method, distance, random_p<100 p> or a name of experiment.custom_methods")
     sim.add_argument("--quantiles", required=True, help="name of a quantile set in experiment.quantile_sets")
     sim.add_argument("--seed", type=int, required=True)
     sim.add_argument("--handshake", action="store_true", help="oracle handshake")

@@ -28,21 +28,27 @@ import pandas as pd
 from msgutil.numerics import commit
 from msgutil.stats.analysis import DISPLAY_NAMES, method_order
 from msgutil.stats.claims import COLUMNS as CLAIM_COLUMNS, CONTRADICTED, DIRECTION_HOLDS, INCONCLUSIVE, NOT_EVALUABLE
+from msgutil.stats.frontier import ERROR_COLUMNS
 
 CONTROLS = ("distance", "random")
 ENDPOINTS = ("always", "never")
 BELOW, NOT_BELOW, MIXED, UNTOLD = "below", "not below", "mixed", "cannot be told"
-# The RMSE readings of a frontier table: error column -> what it is (the ones present are used).
+# The RMSE readings of a frontier table (``frontier.ERROR_COLUMNS``): error column -> what it is.
 READINGS = {
-    "rmse_change_pct": "median of paired RMSE changes vs Always",
-    "rmse_mean_change_pct": "change of the mean RMSE vs Always",
+    ERROR_COLUMNS["median"][0]: "median of paired RMSE changes vs Always",
+    ERROR_COLUMNS["mean"][0]: "change of the mean RMSE vs Always",
 }
+READING_NAMES = {column: name for name, (column, _, _) in ERROR_COLUMNS.items()}  # as claims.csv's reading
 CLAIM = "beats_distance_equal_load"
 VERDICT_OF = {BELOW: DIRECTION_HOLDS, NOT_BELOW: CONTRADICTED, MIXED: INCONCLUSIVE, UNTOLD: INCONCLUSIVE}
 
 
 def ci_columns(error: str) -> tuple[str, str]:
-    """The CI columns of an error column: rmse_change_pct -> rmse_change_ci_low, rmse_change_ci_high."""
+    """The CI columns of an error column (``frontier.ERROR_COLUMNS``, else <stem>_ci_low/_high
+    for <stem>_pct): rmse_change_pct -> rmse_change_ci_low, rmse_change_ci_high."""
+    for column, low, high in ERROR_COLUMNS.values():
+        if column == error:
+            return low, high
     stem = error.removesuffix("_pct")
     return f"{stem}_ci_low", f"{stem}_ci_high"
 
@@ -134,7 +140,8 @@ def control_text(table: pd.DataFrame, max_load: float) -> str:
 
 def frontier_claims(point: str, table: pd.DataFrame) -> pd.DataFrame:
     """The claim "beats distance-only at equal load" of every utility method, per RMSE reading
-    (claims.csv's ``COLUMNS``; no paper value). Verdict: direction holds where the method's
+    (claims.csv's ``COLUMNS``; no paper value; claim ids as claims.py's: ``_mean`` for the
+    mean reading). Verdict: direction holds where the method's
     curve is below distance's, contradicted where not below, inconclusive where mixed or
     untold, not evaluable without a common load. estimate / ci_low / ci_high are ``compare``'s
     difference / difference_low / difference_high (pp)."""
@@ -142,11 +149,12 @@ def frontier_claims(point: str, table: pd.DataFrame) -> pd.DataFrame:
     for r in comparisons(table).to_dict("records"):
         if r["control"] != "distance":
             continue
-        suffix = "" if r["error"] == "rmse_change_pct" else f"_{r['error'].removesuffix('_change_pct')}"
+        reading = READING_NAMES.get(r["error"], r["error"])
+        suffix = "" if reading == "median" else f"_{reading}"  # as claims.Reading's suffixes
         rows.append({
             "point": point, "claim": f"{CLAIM}_{r['method']}{suffix}", "parent": CLAIM,
             "description": f"{_name(r['method'])} beats distance-only at equal load ({READINGS[r['error']]})",
-            "unit": "pct", "paper_value": math.nan,
+            "reading": reading, "unit": "pct", "paper_value": math.nan,
             "estimate": commit(r["difference"], "pct"), "ci_low": commit(r["difference_low"], "pct"),
             "ci_high": commit(r["difference_high"], "pct"), "p": math.nan, "p_holm": math.nan,
             "verdict": VERDICT_OF[r["statement"]] if r["n_loads"] else NOT_EVALUABLE,
