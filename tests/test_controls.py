@@ -158,3 +158,30 @@ def test_frontier_claims_one_per_utility_method_and_reading_with_no_paper_value(
     text = controls.control_text(table, 120)
     assert text.count("\n") == 2 * 2 * 2 and "Random" in text and "Distance-only" in text
     assert math.isnan(controls.compare(table, "reward", "nothing")["difference"])
+
+
+@pytest.mark.parametrize("per_set", [False, True])
+def test_calibrate_records_the_controls_thresholds_snapped_and_serves_them(tmp_path, per_set):
+    from msgutil.experiment import cells as experiment
+    from msgutil.numerics import snap
+    from msgutil.stages import calibration as stages
+
+    config = validate({
+        "mission": {"n_robots": 3, "budget": 3},
+        "thresholds": {"per_quantile_set": per_set},
+        "experiment": {"calibration_seeds": [7], "seeds": [0], "custom_methods": {"mine": "msgutil.sim.controls:distance"},
+                       "quantile_sets": {"extrema": [0.9, 0.99]}},
+    })
+    field = make_field(8, 3, extent=(40.0, 40.0), seed=5, invalid=corner_invalid(8))
+    field.save(tmp_path / "field.npz")
+    experiment.write_yaml(vars(SIM_HYPER), tmp_path / "gp.yaml")
+    out, csv = tmp_path / "thresholds.yaml", tmp_path / "utilities.csv"
+    stages.calibrate(config, tmp_path / "field.npz", tmp_path / "gp.yaml", out, csv)
+    data = experiment.read_yaml(out)
+    assert data["controls"] == ["distance", "mine"]
+    entry = data["by_quantile_set"]["extrema"] if per_set else data
+    served = experiment.read_thresholds(out, "extrema")
+    assert served["distance"] == entry["distance"] == snap(entry["raw"]["distance"]) == served["mine"]
+    observed = stages.read_utilities(csv)["distance"]
+    assert served["distance"] == snap(float(np.percentile(observed, 25))) and 0 < served["distance"] <= 1
+    assert threshold_for("distance", served) == served["distance"]
