@@ -46,3 +46,18 @@ def test_a_bad_override_names_the_key():
 
     with pytest.raises(ConfigError, match=r"experiment\.random_probabilities"):
         msgutil.load_config(overrides={"experiment": {"random_probabilities": [2]}})
+
+
+def test_the_extending_example_is_a_working_method(tmp_path, monkeypatch):
+    """docs/extending.md's module, written to a package of its own, named in config and run."""
+    block = re.findall(r"```python\n(.*?)```", (ROOT / "docs/extending.md").read_text(), flags=re.S)[0]
+    (tmp_path / "mypkg").mkdir()
+    (tmp_path / "mypkg/__init__.py").write_text("")
+    (tmp_path / "mypkg/utils.py").write_text(block)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    config = msgutil.load_config(ROOT / "config/config.yaml", ROOT / "config/small.yaml",
+                                 overrides={"experiment": {"custom_methods": {"mine": "mypkg.utils:my_distance"}}})
+    field = msgutil.build_field(config, workdir=tmp_path)
+    mine = msgutil.run_one_mission(config, field, "mine", seed=0, threshold=0.8)
+    distance = msgutil.run_one_mission(config, field, "distance", seed=0, threshold=0.8)
+    assert mine.summary | {"method": "distance"} == distance.summary  # the worked example is distance

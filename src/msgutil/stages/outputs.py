@@ -117,7 +117,8 @@ def figure(name: str, inputs, stem, example: dict | None = None) -> None:
         plots.handshake(_paper(inputs.cells), experiment.read_json(inputs.stats), stem)
     elif name == "thresholds":
         thresholds = experiment.read_thresholds(inputs.thresholds)
-        plots.threshold_histogram(read_utilities(inputs.utilities), thresholds, stem)
+        paper = {name: v for name, v in read_utilities(inputs.utilities).items() if name in THRESHOLD_NAMES}
+        plots.threshold_histogram(paper, thresholds, stem)  # the paper's two utilities, not the controls
     elif name == "rulegraph":
         plots.rulegraph(Path(inputs.dot).read_text(), stem)
     else:
