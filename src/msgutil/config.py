@@ -8,6 +8,7 @@ Errors name the offending key as a dotted path, e.g. ``experiment.quantile_sets.
 from __future__ import annotations
 
 import copy
+import functools
 from importlib import resources
 from pathlib import Path
 
@@ -30,9 +31,17 @@ class ConfigError(ValueError):
 
 
 def schema() -> dict:
-    """The configuration JSON Schema as a dict."""
+    """The configuration JSON Schema as a dict (a copy of its own: callers may change it)."""
+    return copy.deepcopy(_schema())
+
+
+@functools.cache
+def _schema() -> dict:
+    """The schema, parsed once per process: the workflow validates every study point,
+    candidate and frontier root at parse time, and parsing the YAML each time was most of
+    a dry run's time (issue 19). Read only, never mutated (defaults are deep-copied out)."""
     text = resources.files("msgutil").joinpath(SCHEMA_RESOURCE).read_text()
-    return yaml.safe_load(text)
+    return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # libyaml's, where built
 
 
 def _with_defaults(validator_class):
@@ -50,6 +59,12 @@ def _with_defaults(validator_class):
 
 
 _Validator = _with_defaults(jsonschema.Draft202012Validator)
+
+
+@functools.cache
+def _validator():
+    """One validator for the cached schema (it keeps no state between validations)."""
+    return _Validator(_schema())
 
 
 def _key_path(path) -> str:
@@ -112,8 +127,8 @@ def validate(config: dict) -> dict:
 
     Raises ConfigError naming the first offending key.
     """
-    config = _parse_strings(copy.deepcopy(config) if config is not None else {}, schema())
-    errors = sorted(_Validator(schema()).iter_errors(config), key=lambda e: list(e.absolute_path))
+    config = _parse_strings(copy.deepcopy(config) if config is not None else {}, _schema())
+    errors = sorted(_validator().iter_errors(config), key=lambda e: list(e.absolute_path))
     if errors:
         raise ConfigError(_describe(errors[0]))
     sets = config["experiment"]["quantile_sets"]

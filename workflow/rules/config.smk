@@ -9,6 +9,7 @@
 # reruns exactly the rules that read it).
 import os
 import re
+import sys
 
 from snakemake.exceptions import WorkflowError
 
@@ -85,6 +86,62 @@ TEAM_CANDIDATE_ROOTS = {
 }
 TEAM_MATCHED_ROOT = f"{STUDY_DIR}/{TEAM_MATCHED}"
 TEAM_CHOICE = f"{STUDY_DIR}/match_team/choice.yaml"
+
+
+def _command_line():
+    """The parsed command line of the `snakemake` process that is parsing this workflow,
+    or None (the Python API, a job of a cluster run, or a Snakemake other than 9's CLI).
+    """
+    frame = sys._getframe()
+    while frame is not None:
+        code = frame.f_code
+        if code.co_name == "args_to_api" and code.co_filename.endswith(
+            os.path.join("snakemake", "cli.py")
+        ):
+            return frame.f_locals.get("args")
+        frame = frame.f_back
+    return None
+
+
+# Options under which Snakemake reads rules other than the targets' (every rule, or rules
+# by name): with any of them set, every root's rules are generated.
+_ALL_RULES_OPTIONS = (
+    "target_jobs",
+    "lint",
+    "list_rules",
+    "list_target_rules",
+    "print_compilation",
+    "forcerun",
+    "until",
+    "omit_from",
+    "allowed_rules",
+    "batch",
+    "cleanup_metadata",
+    "delete_all_output",
+    "delete_temp_output",
+)
+
+
+def _default_target_only():
+    """True when this `snakemake` command builds only the default target `all` (no targets
+    or just `all`, none of _ALL_RULES_OPTIONS, this workflow not used as a module): its DAG
+    reads the default replication's cells and no other root's (issue 19, item 5)."""
+    args = _command_line()
+    if args is None or not workflow.is_main_process:
+        return False
+    # Used as a module, the including workflow's targets may need any root.
+    if not workflow.modifier.is_main_snakefile():
+        return False
+    if not set(args.targets or ()) <= {"all"}:
+        return False
+    return not any(getattr(args, name, True) for name in _ALL_RULES_OPTIONS)
+
+
+# The roots whose per-batch cell rules (simulate.smk) are generated: every root, except
+# for the default target alone, which needs only the default replication's. Generating
+# the ~270 batch rules of the study, candidate and frontier roots was most of a no-op dry
+# run's time; their rules, when generated, are the same as before.
+CELL_RULE_ROOTS = [RESULTS] if _default_target_only() else list(ROOTS)
 
 # {root} matches exactly the known roots (longest first, so "results/study/x" is
 # never read as root "results" plus a path).

@@ -1,13 +1,15 @@
 # Cell jobs: one generated rule per batch of at most compute.cells_per_batch cells
-# (msgutil.experiment.cells.batches), each cell with its own JSON summary and step log.
+# (msgutil.experiment.cells.batches), each cell with its own JSON summary and step log,
+# for the roots in CELL_RULE_ROOTS (config.smk: only the default replication's when the
+# command builds just the default target).
 # A cell is rerun through its batch (snakemake -f <cell json>); an interrupted
 # run resumes without redoing the batches that finished.
 # Stages: simulate_<root>_<k> (msgutil.experiment.cells.simulate_batch), collect
 # (msgutil.stages.cells).
 
 
-for _root, _batches in BATCHES.items():
-    for _index, _cells in enumerate(_batches):
+for _root in CELL_RULE_ROOTS:
+    for _index, _cells in enumerate(BATCHES[_root]):
 
         rule:
             name:
