@@ -151,3 +151,59 @@ def test_stage_timer_counts_nested_calls_once():
     assert timer.calls["outer"] == 1  # recursive calls of the same label are not re-timed
     assert timer.calls["inner"] == 1
     assert timer.self_time["outer"] + timer.self_time["inner"] == pytest.approx(timer.inclusive["outer"])
+
+
+DRY_RUN = """
+rule scene:
+    output: r/scene.tif
+    log: r/logs/scene.log
+    jobid: 3
+
+rule fit:
+    input: r/scene.tif
+    output: r/gp.yaml
+    log: r/logs/fit.log
+
+rule cells_0:
+    input: r/scene.tif, r/gp.yaml
+    output: r/c0.json
+    log: r/logs/cells/batch0.log
+
+rule cells_1:
+    input: r/scene.tif, r/gp.yaml
+    output: r/c1.json
+    log: r/logs/cells/batch1.log
+
+localrule all:
+    input: r/c0.json, r/c1.json
+"""
+
+
+def test_dag_ideal_is_the_longer_of_critical_path_and_work_over_cores():
+    from msgutil.bench.dag import ideal, plan
+
+    jobs = plan(DRY_RUN)
+    assert [j["rule"] for j in jobs] == ["scene", "fit", "cells_0", "cells_1", "all"]
+    assert jobs[2]["inputs"] == ["r/scene.tif", "r/gp.yaml"] and jobs[2]["log"] == "r/logs/cells/batch0.log"
+    # critical path scene -> fit -> cells_1: 1 + 2 + 4 = 7 > (1 + 2 + 3 + 4) / 2 = 5
+    out = ideal(jobs, [1.0, 2.0, 3.0, 4.0, 0.0], cores=2)
+    assert out["critical_path_s"] == 7.0 and out["critical_path"][:3] == ["scene", "fit", "cells_1"]
+    assert out["total_over_cores_s"] == 5.0 and out["ideal_s"] == 7.0
+    # with one core the summed work decides
+    assert ideal(jobs, [1.0, 2.0, 3.0, 4.0, 0.0], cores=1)["ideal_s"] == 10.0
+
+
+def test_a_job_records_its_run_time_beside_its_log(tmp_path):
+    from msgutil.jobs import job, runtime_path
+
+    log = tmp_path / "logs" / "stage.log"
+    with job(log):
+        print("inside")
+    assert log.read_text() == "inside\n"
+    record = json.loads(runtime_path(log).read_text())
+    assert runtime_path(log) == tmp_path / "logs" / "stage.runtime.json" and record["run_s"] >= 0
+    failing = tmp_path / "logs" / "failing.log"
+    with pytest.raises(RuntimeError):
+        with job(failing):
+            raise RuntimeError("boom")
+    assert not runtime_path(failing).exists(), "only a finished job records a run time"

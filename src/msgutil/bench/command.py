@@ -17,7 +17,10 @@ Sections of the JSON report (results/bench/bench.json, sorted keys):
 - ``blas``: the default ``action`` cell with 1 and 2 BLAS threads, alone and
   as two concurrent processes;
 - ``dag``: wall time of the full default pipeline (``snakemake --cores 2``) from
-  an empty results/ in a temporary directory linking to the workflow;
+  an empty results/ in a temporary directory linking to the workflow, against its
+  ideal: the larger of the critical path and the summed job run times over the
+  cores, each job's run time measured inside the job (``msgutil.jobs``), so
+  ``ratio_to_ideal`` is the overhead of start-up, imports, scheduling and idle cores;
 - ``targets``: PASS/FAIL of each performance target (never fails the command).
 
 BLAS is pinned to one thread (threadpoolctl) for every timing except ``blas``.

@@ -1,8 +1,10 @@
-"""Sections ``dag`` (the full default pipeline under Snakemake) and ``pipeline`` (its stages in-process, the ideal the DAG is judged against)."""
+"""Sections ``dag`` (the full default pipeline under Snakemake, against the ideal of its own
+jobs) and ``pipeline`` (its stages in-process)."""
 
 from __future__ import annotations
 
 import copy
+import json
 import shutil
 import subprocess
 import sys
@@ -16,8 +18,80 @@ from msgutil.experiment import cells as experiment
 from msgutil.bench.setup import DAG_LINKS
 
 
+def plan(dry_run_stdout: str) -> list[dict]:
+    """The jobs of a `snakemake -n` listing: [{rule, inputs, outputs, log}, ...]."""
+    jobs, current = [], None
+    for line in dry_run_stdout.splitlines():
+        head = line.strip()
+        if line.startswith(("rule ", "localrule ")) and head.endswith(":"):
+            current = {"rule": head.split()[1][:-1], "inputs": [], "outputs": [], "log": None}
+            jobs.append(current)
+        elif current is not None and line.startswith("    ") and ": " in head:
+            key, value = head.split(": ", 1)
+            files = [f.strip() for f in value.split(",")]
+            if key == "input":
+                current["inputs"] = files
+            elif key == "output":
+                current["outputs"] = files
+            elif key == "log":
+                current["log"] = files[0]
+        elif not line.strip():
+            current = None
+    return jobs
+
+
+def ideal(jobs: list[dict], run_s: list[float], cores: int) -> dict:
+    """A run's ideal from its own jobs (issue 19, item 3): the larger of the critical path
+    through the DAG (job A precedes B when one of A's outputs is B's input) weighted by the
+    jobs' run times, and the total run time over ``cores``."""
+    producer = {out: i for i, j in enumerate(jobs) for out in j["outputs"]}
+    parents = [sorted({producer[f] for f in j["inputs"] if f in producer}) for j in jobs]
+    finish: dict[int, float] = {}
+
+    def path_to(i: int) -> float:  # the longest path ending with job i (the DAG is small)
+        if i not in finish:
+            finish[i] = run_s[i] + max((path_to(p) for p in parents[i]), default=0.0)
+        return finish[i]
+
+    critical = max((path_to(i) for i in range(len(jobs))), default=0.0)
+    end = max(range(len(jobs)), key=path_to) if jobs else None
+    chain = []
+    while end is not None:
+        chain.append(jobs[end]["rule"])
+        end = max(parents[end], key=path_to) if parents[end] else None
+    total = sum(run_s)
+    return {"critical_path_s": critical, "critical_path": chain[::-1], "total_run_s": total,
+            "total_over_cores_s": total / cores, "ideal_s": max(critical, total / cores), "cores": cores}
+
+
+def _job_times(tmp: Path, jobs: list[dict], exe: str, timeout: float) -> tuple[list[float], dict]:
+    """Each job's run time: from its ``<log stem>.runtime.json`` (written inside the job by
+    msgutil.jobs.job). The shell job rulegraph_dot runs Snakemake itself, so its run time is
+    that command's wall time, measured here once more after the run; `all` does nothing."""
+    from msgutil.jobs import runtime_path  # noqa: PLC0415
+
+    run_s, start, missing = [], {}, []
+    for j in jobs:
+        record = runtime_path(tmp / j["log"]) if j["log"] else None
+        if record is not None and record.exists():
+            data = json.loads(record.read_text())
+            run_s.append(data["run_s"])
+            start[j["log"]] = data["start_epoch_s"]
+        elif j["rule"] == "rulegraph_dot":
+            t0 = time.perf_counter()
+            subprocess.run([exe, "--rulegraph", "--nolock", "--quiet", "all"], cwd=tmp, capture_output=True,
+                           timeout=timeout)
+            run_s.append(time.perf_counter() - t0)
+        else:
+            run_s.append(0.0)
+            if j["rule"] != "all":
+                missing.append(j["rule"])
+    return run_s, {"start_epoch_s": start, "no_run_time": missing}
+
+
 def bench_dag(repo: Path, cores: int, log, timeout: float = 1800.0) -> dict:
-    """Time `snakemake --cores N --forceall --quiet` in a temporary directory linking to the workflow."""
+    """Time `snakemake --cores N --forceall --quiet` in a temporary directory linking to the
+    workflow, and compare the wall time with the run's ideal (``ideal``) from its own jobs."""
     if not (repo / "workflow" / "Snakefile").exists():
         return {"ran": False, "error": f"no workflow/Snakefile in {repo}"}
     exe = shutil.which("snakemake") or str(Path(sys.executable).with_name("snakemake"))
@@ -28,7 +102,7 @@ def bench_dag(repo: Path, cores: int, log, timeout: float = 1800.0) -> dict:
                 (tmp / name).symlink_to((repo / name).resolve())
         cmd = [exe, "--cores", str(cores), "--forceall", "--quiet"]
         log(f"  dag: {' '.join(cmd)} in {tmp} (links to {repo}) ...")
-        t0 = time.perf_counter()
+        run_epoch, t0 = time.time(), time.perf_counter()
         proc = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True, timeout=timeout)
         wall = time.perf_counter() - t0
         outputs = sorted(str(p.relative_to(tmp)) for p in (tmp / "results").rglob("*") if p.is_file()) \
@@ -42,7 +116,23 @@ def bench_dag(repo: Path, cores: int, log, timeout: float = 1800.0) -> dict:
         }
         if proc.returncode != 0:
             result["stderr_tail"] = proc.stderr[-3000:]
-        log(f"  dag: {wall:.1f} s, returncode {proc.returncode}, {len(outputs)} files")
+            return result
+        dry = subprocess.run([exe, "--forceall", "-n", "--cores", str(cores)], cwd=tmp, capture_output=True,
+                             text=True, timeout=timeout)
+        jobs = plan(dry.stdout)
+        run_s, extra = _job_times(tmp, jobs, exe, timeout)
+        result["ideal"] = ideal(jobs, run_s, cores)
+        result["ratio_to_ideal"] = wall / result["ideal"]["ideal_s"] if result["ideal"]["ideal_s"] else None
+        result["jobs"] = [
+            {"rule": j["rule"], "run_s": round(r, 3),
+             "start_s": round(extra["start_epoch_s"][j["log"]] - run_epoch, 3)
+             if j["log"] in extra["start_epoch_s"] else None}
+            for j, r in zip(jobs, run_s)
+        ]
+        result["jobs_without_run_time"] = extra["no_run_time"]
+        log(f"  dag: {wall:.1f} s, returncode {proc.returncode}, {len(outputs)} files; ideal "
+            f"{result['ideal']['ideal_s']:.1f} s (critical path {result['ideal']['critical_path_s']:.1f} s, "
+            f"{result['ideal']['total_run_s']:.1f} s of jobs / {cores}); ratio {result['ratio_to_ideal']:.2f}")
         return result
     except subprocess.TimeoutExpired:
         return {"ran": True, "ok": False, "error": f"timed out after {timeout} s", "wall_s": timeout}

@@ -36,7 +36,7 @@ TARGETS = {
     "cell_median_s_max": 1.0,  # every method's default cell median
     "speedup_min": 100.0,  # reference / fast on the same cell
     "dag_s_max": 40.0,  # full default replication DAG, --cores 2
-    "dag_efficiency_max": 1.3,  # DAG wall / (fit_gp + calibrate + summed cell compute / cores)
+    "dag_efficiency_max": 1.4,  # DAG wall / its ideal: max(critical path, summed job run times / cores)
     "critical_path_s_max": 8.0,  # fit_gp + calibrate, in-process
     "rss_mb_max": 500.0,  # peak RSS of one default cell
     "steps_exponent_max": 1.0,  # b in t ~ a steps^b at fixed N (vs budget)

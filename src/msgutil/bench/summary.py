@@ -32,11 +32,12 @@ def evaluate_targets(report: dict) -> dict:
         out["critical_path"] = {"target": f"fit_gp + calibrate <= {TARGETS['critical_path_s_max']:.0f} s",
                                 "value": stages["critical_path_s"],
                                 "pass": stages["critical_path_s"] <= TARGETS["critical_path_s_max"]}
-        if dag and dag.get("ran") and dag.get("ok"):
-            ratio = dag["wall_s"] / stages["ideal_s"]
-            out["dag_efficiency"] = {
-                "target": f"DAG wall <= {TARGETS['dag_efficiency_max']} x (fit_gp + calibrate + cells / cores)",
-                "value": ratio, "pass": ratio <= TARGETS["dag_efficiency_max"]}
+    if dag and dag.get("ran") and dag.get("ok") and dag.get("ratio_to_ideal") is not None:
+        ratio = dag["ratio_to_ideal"]
+        out["dag_efficiency"] = {
+            "target": f"DAG wall <= {TARGETS['dag_efficiency_max']} x its ideal "
+                      "(max of the critical path and the jobs' run times / cores)",
+            "value": ratio, "pass": ratio <= TARGETS["dag_efficiency_max"]}
     rss = report.get("rss")
     if rss:
         out["rss"] = {"target": f"peak RSS of one cell <= {TARGETS['rss_mb_max']:.0f} MB",
@@ -99,6 +100,11 @@ def summary_text(report: dict) -> str:
         if d.get("ran"):
             lines.append(f"\nfull DAG: {d.get('wall_s', float('nan')):.1f} s, ok {d.get('ok')} "
                          f"({d.get('n_cells', '?')} cells, {d.get('n_result_files', '?')} files)")
+            if "ideal" in d:
+                i = d["ideal"]
+                lines.append(f"  ideal {i['ideal_s']:.1f} s = max(critical path {i['critical_path_s']:.1f} s, "
+                             f"{i['total_run_s']:.1f} s of job run time / {i['cores']}); "
+                             f"wall / ideal {d['ratio_to_ideal']:.2f}")
         else:
             lines.append(f"\nfull DAG: not run ({d.get('error', '')})")
     lines.append("\ntargets:")
