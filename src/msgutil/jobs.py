@@ -10,13 +10,34 @@ no output changes.
 
 from __future__ import annotations
 
+import importlib.util
 import json
+import sys
 import time
 import traceback
 from contextlib import contextmanager, redirect_stderr, redirect_stdout
 from pathlib import Path
 
 from threadpoolctl import threadpool_limits
+
+
+def lazy_import(*names: str) -> None:
+    """Make each module (dotted name) load on its first attribute use rather than when it is
+    imported (the standard library's ``importlib.util.LazyLoader``): a job that uses one
+    stage of a module holding several does not pay for the others' imports at start-up.
+    Modules already imported are left alone."""
+    for name in names:
+        if name in sys.modules:
+            continue
+        spec = importlib.util.find_spec(name)
+        loader = importlib.util.LazyLoader(spec.loader)
+        spec.loader = loader
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        loader.exec_module(module)
+        parent, _, child = name.rpartition(".")
+        if parent:
+            setattr(sys.modules[parent], child, module)
 
 
 def runtime_path(log_path) -> Path:

@@ -7,7 +7,22 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
+from msgutil.jobs import lazy_import
+
+# Each job that calls this module runs one of its stages: the figures' plotting stack and
+# the statistics and report modules load when a stage first uses them, so that, e.g., the
+# table job does not import matplotlib (issue 19, item 3: post-cell job start-up).
+lazy_import(
+    "msgutil.reports.plots",
+    "msgutil.reports.environments",
+    "msgutil.reports.replication",
+    "msgutil.reports.study",
+    "msgutil.stats.claims",
+    "msgutil.stats.inference",
+    "msgutil.stats.frontier",
+)
+
+import numpy as np  # noqa: E402 - after the lazy modules are registered
 import pandas as pd
 
 from msgutil.stats import analysis, claims, frontier, inference
