@@ -33,7 +33,7 @@ UPSTREAM = ["scene", "field", "calibration"]
 KILL_AFTER_CELLS = 12  # signal the run once this many cells are done (of len(STEMS))
 BATCH = 6  # cells per batched job: 54 cells in 9 jobs
 
-pytestmark = pytest.mark.pipeline
+pytestmark = [pytest.mark.pipeline, pytest.mark.slow]
 
 
 def workdir(path: Path) -> Path:

@@ -145,6 +145,7 @@ use rule * from msgutil_workflow
 
 
 @pytest.mark.pipeline
+@pytest.mark.slow
 def test_workflow_deploys_as_a_module(tmp_path):
     """Only a config and a Snakefile with the module in a directory elsewhere: the default
     and study targets plan, and the files the workflow ships are read from the workflow."""

@@ -135,6 +135,7 @@ def default_runs(tmp_path_factory) -> dict:
 
 
 @pytest.mark.pipeline
+@pytest.mark.slow
 def test_default_tables_survive_another_machines_noise(default_runs):
     """The default replication's committed files (about a minute per run)."""
     assert _differing(default_runs[0.0][0], default_runs[1.0][0]) == []
@@ -214,6 +215,7 @@ def test_fragile_values_of_the_small_configuration_are_listed(small_runs, monkey
 
 
 @pytest.mark.pipeline
+@pytest.mark.slow
 def test_fragile_values_of_the_default_configuration_are_listed(default_runs, monkeypatch, capsys):
     with capsys.disabled():
         assert _list_fragile(default_runs, _config(), monkeypatch, "default") > 100

@@ -104,6 +104,7 @@ def test_field_stage_alone(tmp_path):
     assert [p.name for p in (cwd / "results").iterdir()] == ["small"]  # output.dir holds everything
 
 
+@pytest.mark.slow
 def test_small_replication_is_identical_with_one_and_two_cores(small_runs):
     for name in COMMITTED:
         two = (small_runs["2"] / SMALL_OUT / name).read_bytes()
@@ -111,6 +112,7 @@ def test_small_replication_is_identical_with_one_and_two_cores(small_runs):
         assert two == one, name
 
 
+@pytest.mark.slow
 def test_small_replication_table_counts(small_runs):
     table = pd.read_csv(small_runs["2"] / SMALL_OUT / "tables/comms.csv", index_col="method")
     steps, receivers = 3 * 4, 3 - 1
@@ -120,6 +122,7 @@ def test_small_replication_table_counts(small_runs):
     assert (table["successful_mean"] <= table["attempted_mean"]).all()
 
 
+@pytest.mark.slow
 def test_small_replication_outputs_exist(small_runs):
     results = small_runs["2"] / SMALL_OUT
     figures = ["tradeoff", "cumulative_load", "transmissions", "rmse", "example_paths", "handshake",
@@ -130,17 +133,20 @@ def test_small_replication_outputs_exist(small_runs):
     assert "Replication report" in (results / "replication.md").read_text()
 
 
+@pytest.mark.slow
 def test_rerun_has_nothing_to_do(small_runs):
     result = snakemake(small_runs["2"], "-n", "--cores", "2", *SMALL)
     assert "Nothing to be done" in result.stdout + result.stderr
 
 
+@pytest.mark.slow
 def test_forcerun_table_reruns_only_the_table_stage(small_runs):
     counts = planned_jobs(snakemake(small_runs["2"], "-n", "--cores", "2", *SMALL, "--forcerun", "table"))
     assert set(counts) <= {"table", "replication_report", "all"}
     assert counts["table"] == 1
 
 
+@pytest.mark.slow
 def test_an_interrupted_run_recomputes_only_the_unfinished_cell(small_runs):
     """As if stopped after all cells but one: one cell and everything after the cells missing."""
     cwd = small_runs["1"]
@@ -154,6 +160,7 @@ def test_an_interrupted_run_recomputes_only_the_unfinished_cell(small_runs):
     assert counts["collect"] == 1
 
 
+@pytest.mark.slow
 def test_jasper_ridge_field_stage(tmp_path):
     cwd = workdir(tmp_path)
     (cwd / "jasper.yaml").write_text(yaml.safe_dump({"field": {"raster": str(JASPER)}}))
@@ -176,6 +183,7 @@ def tiny_study(tmp_path_factory):
     return cwd
 
 
+@pytest.mark.slow
 def test_tiny_study_claims_table(tiny_study):
     claims = pd.read_csv(tiny_study / STUDY_OUT / "claims.csv")
     expected = ["point", "claim", "paper_value", "estimate", "ci_low", "ci_high", "p", "verdict"]
@@ -201,6 +209,7 @@ def test_tiny_study_claims_table(tiny_study):
     assert "## " in (tiny_study / f"{SMALL_OUT}/study.md").read_text()
 
 
+@pytest.mark.slow
 def test_tiny_study_matched_point_uses_the_chosen_scene(tiny_study):
     choice = yaml.safe_load((tiny_study / STUDY_OUT / "match/choice.yaml").read_text())
     distances = {name: row["distance"] for name, row in choice["candidates"].items()}
@@ -214,6 +223,7 @@ def test_tiny_study_matched_point_uses_the_chosen_scene(tiny_study):
     assert set(cells["method"]) == {"always"}
 
 
+@pytest.mark.slow
 def test_tiny_study_gp_reading_point_holds_its_length_scale(tiny_study):
     gp = yaml.safe_load((tiny_study / STUDY_OUT / "gp_l20/calibration/gp.yaml").read_text())
     default = yaml.safe_load((tiny_study / STUDY_OUT / "default/calibration/gp.yaml").read_text())
@@ -222,6 +232,7 @@ def test_tiny_study_gp_reading_point_holds_its_length_scale(tiny_study):
     assert "gp_l20" in (tiny_study / f"{SMALL_OUT}/study.md").read_text()
 
 
+@pytest.mark.slow
 def test_tiny_study_team_matched_point_uses_the_chosen_scene_and_length_scale(tiny_study):
     choice = yaml.safe_load((tiny_study / STUDY_OUT / "match_team/choice.yaml").read_text())
     assert set(choice["candidates"]) == {"l5m_patch10m", "l20m_patch10m"}
@@ -243,6 +254,7 @@ def test_tiny_study_team_matched_point_uses_the_chosen_scene_and_length_scale(ti
         assert set(cells["method"]) == {"always", "never"} and cells["seed"].nunique() == 10
 
 
+@pytest.mark.slow
 def test_match_team_reads_only_always_and_never_cells(tmp_path_factory):
     """The rule's inputs, from Snakemake's own DAG: every cell upstream of match_team's choice
     is an Always or Never cell of a candidate, and no utility method's cell is planned."""
@@ -255,6 +267,7 @@ def test_match_team_reads_only_always_and_never_cells(tmp_path_factory):
     assert roots == {"match_team"}
 
 
+@pytest.mark.slow
 def test_tiny_study_frontier_end_points(tiny_study):
     table = pd.read_csv(tiny_study / STUDY_OUT / "default/tables/frontier.csv")
     always = table.loc[table["method"] == "always", "attempted_mean"].item()

@@ -183,6 +183,7 @@ def test_every_schema_leaf_has_a_change():
     assert sorted(schema_leaves(schema())) == sorted(CHANGES)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("key", sorted(CHANGES))
 def test_changing_a_key_reruns_exactly_its_readers_and_downstream(dry_runs, key):
     _, readers = CHANGES[key]
