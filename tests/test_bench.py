@@ -207,3 +207,25 @@ def test_a_job_records_its_run_time_beside_its_log(tmp_path):
         with job(failing):
             raise RuntimeError("boom")
     assert not runtime_path(failing).exists(), "only a finished job records a run time"
+
+
+def test_lazy_import_defers_a_module_until_its_first_use(tmp_path, monkeypatch):
+    import os
+    import sys
+
+    from msgutil.jobs import lazy_import
+
+    package = tmp_path / "msgutil_lazy_probe"
+    package.mkdir()
+    (package / "__init__.py").write_text("")
+    (package / "mod.py").write_text("import os\nos.environ['MSGUTIL_LAZY_PROBE'] = 'loaded'\nVALUE = 42\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    monkeypatch.delenv("MSGUTIL_LAZY_PROBE", raising=False)
+    lazy_import("msgutil_lazy_probe.mod")
+    from msgutil_lazy_probe import mod  # as stages.outputs imports its lazy modules
+
+    assert "MSGUTIL_LAZY_PROBE" not in os.environ, "imported, but not executed yet"
+    assert mod.VALUE == 42
+    assert os.environ["MSGUTIL_LAZY_PROBE"] == "loaded"
+    for name in ("msgutil_lazy_probe.mod", "msgutil_lazy_probe"):
+        sys.modules.pop(name)

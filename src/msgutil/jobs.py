@@ -25,7 +25,8 @@ def lazy_import(*names: str) -> None:
     """Make each module (dotted name) load on its first attribute use rather than when it is
     imported (the standard library's ``importlib.util.LazyLoader``): a job that uses one
     stage of a module holding several does not pay for the others' imports at start-up.
-    Modules already imported are left alone."""
+    It stays lazy through ``from package import module``; ``from module import name`` loads
+    it at once. Modules already imported are left alone."""
     for name in names:
         if name in sys.modules:
             continue
