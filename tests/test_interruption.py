@@ -33,7 +33,7 @@ UPSTREAM = ["scene", "field", "calibration"]
 KILL_AFTER_CELLS = 12  # signal the run once this many cells are done (of len(STEMS))
 BATCH = 6  # cells per batched job: 78 cells (54 of the paper's methods, 24 of the controls) in 13 jobs
 
-pytestmark = pytest.mark.pipeline
+pytestmark = [pytest.mark.pipeline, pytest.mark.slow]
 
 
 def workdir(path: Path) -> Path:
