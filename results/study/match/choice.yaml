@@ -1,7 +1,7 @@
 candidates:
   water100_patch10m:
     always_successful_mean: 47.6
-    distance: 2.6700000000000017
+    distance: 2.67
     scene:
       patch_scales_m:
       - 10
@@ -9,8 +9,8 @@ candidates:
       - 30
       water_fraction: 1.0
   water100_patch20m:
-    always_successful_mean: 45.266666666666666
-    distance: 0.336666666666666
+    always_successful_mean: 45.266667
+    distance: 0.336667
     scene:
       patch_scales_m:
       - 20
@@ -18,8 +18,8 @@ candidates:
       - 60
       water_fraction: 1.0
   water100_patch5m:
-    always_successful_mean: 50.233333333333334
-    distance: 5.303333333333335
+    always_successful_mean: 50.233333
+    distance: 5.303333
     scene:
       patch_scales_m:
       - 5
@@ -27,8 +27,8 @@ candidates:
       - 15
       water_fraction: 1.0
   water40_patch10m:
-    always_successful_mean: 55.06666666666667
-    distance: 10.13666666666667
+    always_successful_mean: 55.066667
+    distance: 10.136667
     scene:
       patch_scales_m:
       - 10
@@ -36,8 +36,8 @@ candidates:
       - 30
       water_fraction: 0.4
   water40_patch20m:
-    always_successful_mean: 50.733333333333334
-    distance: 5.803333333333335
+    always_successful_mean: 50.733333
+    distance: 5.803333
     scene:
       patch_scales_m:
       - 20
@@ -46,7 +46,7 @@ candidates:
       water_fraction: 0.4
   water40_patch5m:
     always_successful_mean: 62.8
-    distance: 17.869999999999997
+    distance: 17.87
     scene:
       patch_scales_m:
       - 5
@@ -55,7 +55,7 @@ candidates:
       water_fraction: 0.4
   water70_patch10m:
     always_successful_mean: 51.2
-    distance: 6.270000000000003
+    distance: 6.27
     scene:
       patch_scales_m:
       - 10
@@ -63,8 +63,8 @@ candidates:
       - 30
       water_fraction: 0.7
   water70_patch20m:
-    always_successful_mean: 46.96666666666667
-    distance: 2.036666666666669
+    always_successful_mean: 46.966667
+    distance: 2.036667
     scene:
       patch_scales_m:
       - 20
@@ -73,7 +73,7 @@ candidates:
       water_fraction: 0.7
   water70_patch5m:
     always_successful_mean: 59.6
-    distance: 14.670000000000002
+    distance: 14.67
     scene:
       patch_scales_m:
       - 5
