@@ -154,7 +154,7 @@ def test_study_markdown_states_where_each_claim_holds(two_points, reported):
     cells, _ = paper_like()
     tables = {"paper_like": inference.table_one_ci(cells, 200, 0)}
     matched = [{"point": "paper_like", "kind": "paper-matched", "always_successful": 44.9}]
-    readings = {"paper_like": "pilot fit", "swapped": "pilot fit, ℓ = 20 m held"}
+    readings = {"paper_like": "pilot fit", "swapped": "ℓ = 20 m held"}
     text = study_report.study_markdown(two_points, tables, matched, reported, readings)
     for claim in two_points["claim"].unique():
         assert f"### {claim}\n" in text
@@ -166,7 +166,7 @@ def test_study_markdown_states_where_each_claim_holds(two_points, reported):
     assert "Table I at `paper_like` beside the paper's" in text and "always_successful: 44.9" in text
     assert "| Action | Median decrease attempted (%) | 42.50 | 42.50 [42.50, 42.50] | yes |" in text
     by_reading = text.split("## Where each claim holds, by model reading and RMSE reading\n")[1]
-    assert "| Claim | RMSE reading | pilot fit | pilot fit, ℓ = 20 m held |" in by_reading
+    assert "| Claim | RMSE reading | pilot fit | ℓ = 20 m held |" in by_reading
     assert "| reward_tradeoff_load | – | 1/1 | 0/1 |" in by_reading  # holds at paper_like, not at swapped
     assert "| never_rmse_mean | mean |" in by_reading
 

@@ -369,14 +369,15 @@ def match_team_candidates(config: dict) -> dict:
 
 
 def model_reading(config: dict) -> str:
-    """A point's GP model reading, as the study report labels it: "pilot fit", or what it holds."""
+    """A point's GP model reading, as the study report labels it: "pilot fit", or what it holds
+    (the rest is the free pilot fit's), e.g. "ℓ = 20 m held"."""
     if config["gp"]["source"] == "fixed":
         return "fixed hyperparameters"
     if config["output"]["dir"].endswith(f"/{TEAM_MATCHED}"):
         return "team-matched ℓ"
     names = {"length_scale_m": "ℓ = {:g} m", "signal_var": "σ² = {:g}", "mean": "mean {:g}"}
     held = [names[k].format(v) for k, v in sorted(config["gp"]["fixed"].items())]
-    return "pilot fit" + (f", {', '.join(held)} held" if held else "")
+    return " and ".join(held) + " held" if held else "pilot fit"
 
 
 def output_path(config: dict, name: str) -> str:

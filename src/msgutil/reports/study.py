@@ -103,6 +103,10 @@ def _conclusion(claims: pd.DataFrame, matched: list) -> list[str]:
     return ["## Conclusion", "", " ".join(lines), ""]
 
 
+def _readings(labels: list[str]) -> str:
+    return ", ".join(f"*{label}*" for label in labels) if labels else "none"
+
+
 def _by_reading(claims: pd.DataFrame, readings: dict) -> list[str]:
     """Claim by claim, where it holds under each model reading (``readings``: {point: label},
     points of one label pooled) and each RMSE reading (the claim ids: ``_mean`` is the text's)."""
@@ -128,8 +132,8 @@ def _by_reading(claims: pd.DataFrame, readings: dict) -> list[str]:
         lines.append(f"| {claim} | {reading or '–'} | " + " | ".join(cells) + " |")
         if reading:
             sentences.append(f"- `{claim}` ({reading} RMSE): holds at every judged point under "
-                             f"{', '.join(where['holds']) or 'no reading'}; at some under "
-                             f"{', '.join(where['mixed']) or 'none'}; nowhere under {', '.join(where['fails']) or 'none'}.")
+                             f"{_readings(where['holds'])}; at some points under {_readings(where['mixed'])}; "
+                             f"nowhere under {_readings(where['fails'])}.")
     return lines + ["", *sentences, ""]
 
 
