@@ -10,6 +10,7 @@ from msgutil.config import (
     frontier_roots,
     match_candidates,
     match_grid,
+    match_team_candidates,
     study_points,
     subset,
     validate,
@@ -130,3 +131,12 @@ def test_cell_stems_round_trip():
         assert cell_from_stem(cell.stem) == cell
     with pytest.raises(ValueError, match="not a cell stem"):
         cell_from_stem("extrema/action/maybe/seed0")
+
+
+def test_no_team_match_no_team_candidates_and_no_point():
+    cfg = base(match_team=None)
+    assert match_team_candidates(cfg) == {} and "team_matched" not in study_points(cfg)
+    candidates = match_team_candidates(base(match_team={"length_scales_m": [20], "smallest_patch_m": [10]}))
+    assert list(candidates) == ["l20m_patch10m"]
+    only = candidates["l20m_patch10m"]
+    assert only["experiment"]["methods"] == ["always", "never"] and only["gp"]["fixed"] == {"length_scale_m": 20}

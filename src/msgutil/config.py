@@ -360,8 +360,9 @@ def match_team_candidates(config: dict) -> dict:
     """{candidate name: validated configuration}: the Always and Never runs match_team chooses from."""
     study = config["study"]
     team = study["match_team"]
+    if team is None:
+        return {}
     only = {"experiment": {"methods": TEAM_METHODS, "handshake": [False], "seeds": list(range(team["seeds"]))} | NO_CONTROLS}
-    only = only if team else {}
     return {
         name: _point(config, name, overrides | only, f"{study['dir']}/match_team/{name}", study["seeds"])
         for name, overrides in match_team_grid(config).items()
