@@ -53,11 +53,11 @@ def _row(method: str, own: pd.DataFrame, always: pd.DataFrame, boot: inference.S
         "attempted_mean": load,
         **dict(zip(("attempted_ci_low", "attempted_ci_high"), inference.percentile_ci(load, load_draws))),
     }
+    pairs = None if method == "always" else rmse_pairs(pd.concat([own, always]))
     for reading, (column, low, high) in ERROR_COLUMNS.items():
-        if method == "always":
+        if pairs is None:  # Always against itself: no change
             error, error_draws = 0.0, np.zeros(len(boot.draws))
         else:
-            pairs = rmse_pairs(pd.concat([own, always]))
             error, error_draws = inference.rmse_change(pairs, reading, boot)
         row |= {column: error, **dict(zip((low, high), inference.percentile_ci(error, error_draws)))}
     return row | {"n_cells": len(own)}

@@ -33,14 +33,15 @@ from statsmodels.stats.multitest import multipletests
 from msgutil.stats.analysis import (
     DISPLAY_NAMES,
     METHODS,
+    RMSE_READINGS,
     TABLE_COLUMNS,
     changed_share_pct,
-    mean_change_pct,
-    rmse_pairs,
-    no_handshake,
     handshake_wilcoxon,
+    mean_change_pct,
     method_order,
+    no_handshake,
     percent_change_vs_always,
+    rmse_pairs,
 )
 from msgutil.numerics import commit, commit_columns, paired_difference
 from msgutil.sim.streams import stream
@@ -229,31 +230,31 @@ def table_one_replicates(cells: pd.DataFrame, boot: SeedBootstrap) -> TableRepli
     estimate = np.full((len(order), len(TABLE_COLUMNS)), np.nan)
     replicates = np.full((len(boot.draws), len(order), len(TABLE_COLUMNS)), np.nan)
 
-    def put(i, column, matrix, reduce):
+    def put(i, column, result):
         j = TABLE_COLUMNS.index(column)
-        estimate[i, j], replicates[:, i, j] = reduce_resampled(matrix, boot, reduce)
+        estimate[i, j], replicates[:, i, j] = result
 
     rmse = rmse_pairs(base)
-    changes = {
+    count_changes = {
         "attempted_median_decrease_pct": percent_change_vs_always(base, "attempted", decrease=True),
         "successful_median_decrease_pct": percent_change_vs_always(base, "successful", decrease=True),
-        "rmse_median_increase_pct": percent_change_vs_always(base, "rmse"),
     }
     for i, method in enumerate(order):
         rows = base[base["method"] == method]
         for col in ("attempted", "successful"):
             matrix = seed_matrix(rows, col, ["quantile_set"], boot.seeds)
-            put(i, f"{col}_mean", matrix, np.nanmean)
-            put(i, f"{col}_sd", matrix, _nanstd1)
+            put(i, f"{col}_mean", reduce_resampled(matrix, boot, np.nanmean))
+            put(i, f"{col}_sd", reduce_resampled(matrix, boot, _nanstd1))
         if method == "always":
             continue
-        for column, pairs in changes.items():
+        for column, pairs in count_changes.items():
             matrix = seed_matrix(pairs[pairs["method"] == method], "pct_change", ["quantile_set"], boot.seeds)
-            put(i, column, matrix, np.nanmedian)
+            put(i, column, reduce_resampled(matrix, boot, np.nanmedian))
         own = rmse[rmse["method"] == method]
-        put(i, "rmse_changed_share_pct", seed_matrix(own, "pct_change", ["quantile_set"], boot.seeds), changed_share_pct)
-        j = TABLE_COLUMNS.index("rmse_mean_increase_pct")
-        estimate[i, j], replicates[:, i, j] = rmse_change(own, "mean", boot)
+        for reading, column in RMSE_READINGS.items():
+            put(i, column, rmse_change(own, reading, boot))
+        changed = seed_matrix(own, "pct_change", ["quantile_set"], boot.seeds)
+        put(i, "rmse_changed_share_pct", reduce_resampled(changed, boot, changed_share_pct))
     index = pd.Index([DISPLAY_NAMES.get(m, m) for m in order], name="method")
     return TableReplicates(pd.DataFrame(estimate, index=index, columns=TABLE_COLUMNS), replicates)
 
