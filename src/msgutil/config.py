@@ -369,12 +369,12 @@ def match_team_candidates(config: dict) -> dict:
     }
 
 
-def model_reading(config: dict) -> str:
-    """A point's GP model reading, as the study report labels it: "pilot fit", or what it holds
+def model_reading(name: str, config: dict) -> str:
+    """Study point ``name``'s GP model reading, as the study report labels it: "pilot fit", or what it holds
     (the rest is the free pilot fit's), e.g. "ℓ = 20 m held"."""
     if config["gp"]["source"] == "fixed":
         return "fixed hyperparameters"
-    if config["output"]["dir"].endswith(f"/{TEAM_MATCHED}"):
+    if name == TEAM_MATCHED:
         return "team-matched ℓ"
     names = {"length_scale_m": "ℓ = {:g} m", "signal_var": "σ² = {:g}", "mean": "mean {:g}"}
     held = [names[k].format(v) for k, v in sorted(config["gp"]["fixed"].items())]

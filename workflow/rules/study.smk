@@ -67,6 +67,6 @@ rule study_summary:
         mem_mb=1000,
     params:
         points=[ROOT_NAMES[root] for root in STUDY_ROOTS],
-        readings={name: model_reading(cfg) for name, cfg in POINTS.items()},
+        readings={name: model_reading(name, cfg) for name, cfg in POINTS.items()},
     script:
         "../scripts/study_summary.py"
