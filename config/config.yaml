@@ -92,7 +92,7 @@ compute:
 frontier:                   # `snakemake --cores 2 frontier`: thresholds swept at these points
   percentiles: [0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 95]   # 0 means T = 0 (send all)
   methods: [action, ego_reward, reward]
-  points: [default, jasper_reservoir]
+  points: [default, jasper_reservoir, team_matched]
   random_probabilities: [1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05]   # p runs in root p<100 (1 - p)>
 
 study:                      # `snakemake --cores 2 study`: each point is a whole replication
