@@ -140,3 +140,16 @@ def test_no_team_match_no_team_candidates_and_no_point():
     assert list(candidates) == ["l20m_patch10m"]
     only = candidates["l20m_patch10m"]
     assert only["experiment"]["methods"] == ["always", "never"] and only["gp"]["fixed"] == {"length_scale_m": 20}
+
+
+def test_match_candidates_run_no_control_nor_users_method():
+    custom = {"closeness": "outside_utility:closeness"}
+    for study in ({"match_team": {"length_scales_m": [20], "smallest_patch_m": [10]}},
+                  {"match": {"water_fraction": [1.0], "smallest_patch_m": [10]}}):
+        cfg = validate(base(**study) | {"experiment": validate({})["experiment"] | {"custom_methods": custom}})
+        assert cfg["experiment"]["custom_methods"] == custom
+        candidates = {**match_team_candidates(cfg), **match_candidates(cfg)}
+        assert candidates
+        for candidate in candidates.values():
+            assert candidate["experiment"]["custom_methods"] == {} and candidate["experiment"]["controls"] == []
+            assert {c.method for c in cells(candidate)} <= {"always", "never"}

@@ -250,6 +250,13 @@ TEAM_METHODS = ["always", "never"]  # the only cells match_team may read
 NO_CONTROLS = {"controls": [], "custom_methods": {}}  # the match candidates run no control
 
 
+def _without_controls(point: dict) -> dict:
+    """A match candidate's configuration: ``NO_CONTROLS`` set, not merged (merging the empty
+    mapping would keep a user's custom_methods)."""
+    point["experiment"] |= NO_CONTROLS
+    return validate(point)
+
+
 def _point(base: dict, name: str, overrides: dict, out_dir: str, seeds: int) -> dict:
     """One study point: ``base`` with ``overrides`` merged in, validated, writing to out_dir."""
     if any(key in overrides for key in ("output", "study")):
@@ -334,9 +341,10 @@ def frontier_roots(config: dict, points: dict) -> dict:
 def match_candidates(config: dict) -> dict:
     """{candidate name: validated configuration}: the Always-only runs the match chooses from."""
     study = config["study"]
-    always_only = {"experiment": {"methods": ["always"], "handshake": [False]} | NO_CONTROLS}
+    always_only = {"experiment": {"methods": ["always"], "handshake": [False]}}
     return {
-        name: _point(config, name, {"scene": scene} | always_only, f"{study['dir']}/match/{name}", study["seeds"])
+        name: _without_controls(
+            _point(config, name, {"scene": scene} | always_only, f"{study['dir']}/match/{name}", study["seeds"]))
         for name, scene in match_grid(config).items()
     }
 
@@ -362,9 +370,10 @@ def match_team_candidates(config: dict) -> dict:
     team = study["match_team"]
     if team is None:
         return {}
-    only = {"experiment": {"methods": TEAM_METHODS, "handshake": [False], "seeds": list(range(team["seeds"]))} | NO_CONTROLS}
+    only = {"experiment": {"methods": TEAM_METHODS, "handshake": [False], "seeds": list(range(team["seeds"]))}}
     return {
-        name: _point(config, name, overrides | only, f"{study['dir']}/match_team/{name}", study["seeds"])
+        name: _without_controls(
+            _point(config, name, overrides | only, f"{study['dir']}/match_team/{name}", study["seeds"]))
         for name, overrides in match_team_grid(config).items()
     }
 
