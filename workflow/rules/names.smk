@@ -15,9 +15,11 @@ ROOT_NAMES |= {
 FRONTIER_POINTS = [
     POINTS[name]["output"]["dir"] for name in config["frontier"]["points"]
 ]
-# The environments report: the synthetic default beside the real scenes (those that are points).
+# The environments report: the synthetic default and its team-matched variant beside the
+# real scenes (those that are points).
 ENVIRONMENT_TITLES = {
     "default": "Synthetic scene, full frame",
+    "team_matched": "Synthetic scene matched to the paper's Always and Never rows",
     "jasper_ridge": "Jasper Ridge, the whole AVIRIS scene",
     "jasper_reservoir": "Jasper Ridge reservoir (NDWI water mask)",
 }

@@ -60,8 +60,9 @@ def environments_markdown(environments: dict, reported: dict, max_load: float) -
     lines = [
         "# The replication in each environment",
         "",
-        "The synthetic default scene beside the real AVIRIS Jasper Ridge scene, whole and as its "
-        "reservoir alone (study points, 30 seeds each; verdicts as in `study.md`).",
+        "The synthetic default scene, and the synthetic scene and GP length scale matched to the "
+        "paper's Always and Never rows (`team_matched`), beside the real AVIRIS Jasper Ridge scene, "
+        "whole and as its reservoir alone (study points, 30 seeds each; verdicts as in `study.md`).",
         "",
     ]
     for title, env in environments.items():

@@ -403,7 +403,7 @@ properties:
         type: array
         items: {type: string}
         uniqueItems: true
-        default: [default, jasper_reservoir]
+        default: [default, jasper_reservoir, team_matched]
   study:
     description: >
       Named points, each a set of overrides on this configuration, every one run as a whole
