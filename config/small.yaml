@@ -20,4 +20,4 @@ experiment:
   seeds: [0, 1]
   calibration_seeds: [100]
 compute:
-  cells_per_batch: 20   # 78 cells (54 + 24 of the controls) in 4 jobs, so the tests see batching
+  cells_per_batch: 20   # 78 cells (54 + 24 of the controls; 42 simulated, docs/architecture.md) in 3 jobs, so the tests see batching

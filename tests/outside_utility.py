@@ -9,6 +9,7 @@ def closeness(ctx, msg, own_before, mate) -> float:
 
 
 closeness.reads_beliefs = False  # it reads the teammate's believed cell only, not M^j
+closeness.reads_quantiles = False  # nor the quantile set: its cells may be shared across sets
 
 
 class Novelty:

@@ -21,17 +21,23 @@ from pathlib import Path
 import pytest
 
 from msgutil import config as config_mod
-from msgutil.experiment.cells import cells
+from msgutil.experiment.cells import batches, cells
 
 ROOT = Path(__file__).resolve().parents[1]
 SMALL = ["--configfile", "config/config.yaml", "config/small.yaml"]
 OVERRIDES = shlex.split(os.environ.get("MSGUTIL_TEST_CONFIG", ""))
 COMMITTED = ["tables/comms.csv", "tables/comms.md", "tables/comms.tex", "stats/handshake_wilcoxon.json"]
-STEMS = [c.stem for c in cells(config_mod.load(ROOT / "config/config.yaml", ROOT / "config/small.yaml"))]
+SMALL_CONFIG = config_mod.load(ROOT / "config/config.yaml", ROOT / "config/small.yaml")
+STEMS = [c.stem for c in cells(SMALL_CONFIG)]
 CELL_FILES = [f"cells/{stem}{ext}" for stem in STEMS for ext in (".json", ".steps.csv")]
 UPSTREAM = ["scene", "field", "calibration"]
 KILL_AFTER_CELLS = 12  # signal the run once this many cells are done (of len(STEMS))
-BATCH = 6  # cells per batched job: 78 cells (54 of the paper's methods, 24 of the controls) in 13 jobs
+BATCH = 6  # simulated cells per batched job: 78 cells (42 simulated, the others derived) in 7 jobs
+
+
+def most_cells_per_job(per_batch: int) -> int:
+    """The most cell files one job writes (its groups of shared cells, msgutil.experiment.sharing)."""
+    return max(map(len, batches(config_mod.validate(SMALL_CONFIG | {"compute": {"cells_per_batch": per_batch}}))))
 
 pytestmark = [pytest.mark.pipeline, pytest.mark.slow]
 
@@ -120,8 +126,9 @@ def test_interrupted_run_resumes_to_identical_results(tmp_path, baseline_run, ba
     sentinel.write_text("must survive")
     before_outside = outside_snapshot(tmp_path, out, cwd)
     # at most two jobs run at once and a job's cells stay marked incomplete until Snakemake
-    # has registered it finished, so up to 2 * per_batch written cells may not count yet
-    kill_after = max(KILL_AFTER_CELLS, 2 * per_batch + 2)
+    # has registered it finished, so up to two jobs' written cells may not count yet
+    in_flight = 2 * most_cells_per_job(per_batch)
+    kill_after = max(KILL_AFTER_CELLS, in_flight + 2)
     proc = subprocess.Popen(command(out, per_batch=per_batch), cwd=cwd, env=env(), stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL, start_new_session=True)
     try:
@@ -145,7 +152,7 @@ def test_interrupted_run_resumes_to_identical_results(tmp_path, baseline_run, ba
     marked = incomplete(cwd)
     finished = {stem: (out / f"cells/{stem}.json").stat().st_mtime_ns for stem in done_cells(out)
                 if (out / f"cells/{stem}.json").resolve() not in marked}
-    assert len(finished) >= kill_after - 2 * per_batch
+    assert len(finished) >= kill_after - in_flight
 
     run(cwd, ["snakemake", "--unlock", *SMALL, "--config", f"output={{dir: {out}}}", *OVERRIDES])
     run(cwd, command(out, flags=("--rerun-incomplete",), per_batch=per_batch))

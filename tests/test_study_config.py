@@ -16,6 +16,7 @@ from msgutil.config import (
     validate,
 )
 from msgutil.experiment.cells import batches, cell_from_stem, cells
+from msgutil.experiment import sharing
 
 
 def base(**study) -> dict:
@@ -121,9 +122,13 @@ def test_batches_partition_the_cells_evenly(per_batch):
     flat = [c for part in parts for c in part]
     assert sorted(flat, key=lambda c: c.stem) == sorted(every, key=lambda c: c.stem)
     assert len(flat) == len(set(flat))
-    assert max(len(p) for p in parts) <= per_batch
-    assert max(len(p) for p in parts) - min(len(p) for p in parts) <= 1
-    assert len(parts) == -(-len(every) // per_batch)
+    # a batch holds whole groups of cells that share a trajectory (one simulated per group)
+    shared = sharing.groups(every)
+    where = {c: i for i, part in enumerate(parts) for c in part}
+    assert all(len({where[c] for c in group}) == 1 for group in shared)
+    simulated = [len(sharing.groups(part)) for part in parts]
+    assert max(simulated) <= per_batch and max(simulated) - min(simulated) <= 1
+    assert len(parts) == -(-len(shared) // per_batch)
 
 
 def test_cell_stems_round_trip():

@@ -16,6 +16,7 @@ import numpy as np
 import yaml
 
 from msgutil.data.field import Field
+from msgutil.experiment import sharing
 from msgutil.files import atomic_path, write_text
 from msgutil.sim.gp import Hyper, NumericalError
 from msgutil.sim.mission import MissionResult, MissionSpec, run_mission
@@ -75,14 +76,15 @@ def cells(config: dict) -> list[Cell]:
 
 
 def batches(config: dict) -> list[list[Cell]]:
-    """The cells of ``cells(config)`` in jobs of at most compute.cells_per_batch cells.
+    """The cells of ``cells(config)`` in jobs of at most compute.cells_per_batch simulated cells.
 
-    Cell i goes to batch i mod n (n the number of batches), so every batch mixes
-    methods and the batches cost about the same.
+    The cells that share a trajectory (``sharing.groups``) stay in one batch, where one of
+    them is simulated and the others derived; group i goes to batch i mod n (n the number
+    of batches), so every batch mixes methods and the batches cost about the same.
     """
-    every = cells(config)
-    n = -(-len(every) // config["compute"]["cells_per_batch"])
-    return [every[b::n] for b in range(n)]
+    shared = sharing.groups(cells(config), config["experiment"]["custom_methods"])
+    n = -(-len(shared) // config["compute"]["cells_per_batch"])
+    return [[cell for group in shared[b::n] for cell in group] for b in range(n)]
 
 
 def cell_from_stem(stem: str) -> Cell:
@@ -116,13 +118,14 @@ def read_thresholds(path, quantile_set: str | None = None) -> dict:
     return out | {name: source[name] for name in extra if name in source}
 
 
-def run_mission_for(config: dict, field: Field, hyper: Hyper, threshold: float, cell: Cell) -> MissionResult:
+def run_mission_for(config: dict, field: Field, hyper: Hyper, threshold: float, cell: Cell,
+                    keep_state: bool = False) -> MissionResult:
     """Simulate one cell with the given hyperparameters and message threshold T."""
     quantiles = config["experiment"]["quantile_sets"][cell.quantile_set]
     spec = MissionSpec.from_config(config)
     try:
         result = run_mission(field, hyper, spec, cell.method, quantiles, cell.seed, cell.handshake, threshold,
-                             custom_methods=config["experiment"].get("custom_methods"))
+                             custom_methods=config["experiment"].get("custom_methods"), keep_state=keep_state)
     except NumericalError as err:
         raise NumericalError(f"cell {cell.stem}: {err}") from None
     result.summary["quantile_set"] = cell.quantile_set
@@ -134,12 +137,28 @@ def run_cell(config: dict, field: Field, hyper: Hyper, thresholds: dict, cell: C
     return run_mission_for(config, field, hyper, threshold_for(cell.method, thresholds), cell)
 
 
-def simulate_batch(config: dict, field_npz, gp_yaml, thresholds_yaml, batch: list[Cell], out_jsons, out_steps) -> None:
-    """The pipeline's simulate stage: run a batch of cells from the calibration files and write each."""
+def simulate_batch(config: dict, field_npz, gp_yaml, thresholds_yaml, batch: list[Cell], out_jsons, out_steps,
+                   share: bool = True) -> None:
+    """The pipeline's simulate stage: run a batch of cells from the calibration files and write
+    each; of the cells that share a trajectory (``sharing``) one is simulated and the others
+    derived (share=False simulates every cell, which tests compare against)."""
     fld, hyper = Field.load(field_npz), read_hyper(gp_yaml)
     thresholds = {q: read_thresholds(thresholds_yaml, q) for q in {cell.quantile_set for cell in batch}}
-    for cell, out_json, out_csv in zip(batch, out_jsons, out_steps, strict=True):
-        write_cell(run_cell(config, fld, hyper, thresholds[cell.quantile_set], cell), out_json, out_csv)
+    outputs = dict(zip(batch, zip(out_jsons, out_steps, strict=True)))
+
+    def threshold_of(cell: Cell) -> float:
+        return threshold_for(cell.method, thresholds[cell.quantile_set])
+
+    custom = config["experiment"].get("custom_methods")  # a batch's config holds only its cells' methods
+    for group in sharing.groups(batch, custom, threshold_of) if share else [[cell] for cell in batch]:
+        source = run_mission_for(config, fld, hyper, threshold_of(group[0]), group[0], keep_state=len(group) > 1)
+        for cell in group:
+            quantiles = config["experiment"]["quantile_sets"][cell.quantile_set]
+            try:
+                result = sharing.derive(source, cell, quantiles, fld, hyper)
+            except NumericalError as err:
+                raise NumericalError(f"cell {cell.stem} (derived from {group[0].stem}): {err}") from None
+            write_cell(result, *outputs[cell])
 
 
 def write_cell(result: MissionResult, json_path, steps_path) -> None:

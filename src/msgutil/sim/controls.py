@@ -6,6 +6,9 @@ with two optional attributes:
 
 - ``reads_beliefs`` (bool): whether it reads the sender's belief of the teammate's data
   M^j (``mate.model``). A method that does not say so is taken to read it (not shareable).
+- ``reads_quantiles`` (bool): whether it reads the quantile set (``ctx.objective``). A
+  method that does not say so is taken to read it (not shared across quantile sets;
+  ``msgutil.experiment.sharing``).
 - ``weighted`` (bool, default True): the expected utility is eq. 12, the mean of
   p_est(j) u^j over the teammates; False: the plain mean of u^j.
 
@@ -35,6 +38,7 @@ def distance(ctx, msg, own_before, mate) -> float:
 
 
 distance.reads_beliefs = False
+distance.reads_quantiles = False
 
 
 def random_draw(ctx, msg, own_before, mate) -> float:
@@ -43,6 +47,7 @@ def random_draw(ctx, msg, own_before, mate) -> float:
 
 
 random_draw.reads_beliefs = False
+random_draw.reads_quantiles = False
 random_draw.weighted = False
 
 CONTROLS = {"distance": distance}  # controls with a calibrated threshold; random_p<..> is by name
@@ -78,6 +83,11 @@ def load_method(spec: str):
 def reads_beliefs(method) -> bool:
     """Whether a method reads teammates' beliefs M^j (undeclared: True, not shareable)."""
     return bool(getattr(method, "reads_beliefs", True))
+
+
+def reads_quantiles(method) -> bool:
+    """Whether a method reads the quantile set (undeclared: True, not shareable)."""
+    return bool(getattr(method, "reads_quantiles", True))
 
 
 def weighted(method) -> bool:

@@ -11,6 +11,10 @@ from msgutil.sim.objective import Objective
 
 # (d_row, d_col): +x, -x, +y, -y
 MOVES = ((0, 1), (0, -1), (1, 0), (-1, 0))
+# eq. 4 scores a move with Y = mu(X) under fixed hyperparameters, so d = 0 and a plan reads
+# the model's variances only, never its values or the quantile set (``planning_scores``).
+# Cell sharing relies on it (msgutil.experiment.sharing); planning that reads values sets it True.
+PLAN_READS_QUANTILES = False
 
 
 class Grid:

@@ -139,8 +139,10 @@ def never(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> 
     return 0.0
 
 
-for _fn, _reads in ((reward, True), (action, True), (ego_reward, False), (always, False), (never, False)):
-    _fn.reads_beliefs = _reads
+# What each utility reads (msgutil.sim.controls): the teammate's beliefs M^j, the quantile set.
+for _fn, _beliefs, _quantiles in ((reward, True, True), (action, True, True), (ego_reward, False, True),
+                                  (always, False, False), (never, False, False)):
+    _fn.reads_beliefs, _fn.reads_quantiles = _beliefs, _quantiles
 
 UTILITIES = {
     "action": action,

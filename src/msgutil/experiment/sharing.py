@@ -1,0 +1,64 @@
+"""Cells that are identical by construction: which cell is simulated, which are derived.
+
+A cell's trajectory (paths, step log, message counts) depends only on what its decisions
+read. Two cells of one output root have the same trajectory when they differ only in what
+neither reads:
+
+- the **handshake**, if the method does not read the sender's beliefs M^j
+  (``reads_beliefs`` False: Always, Never, Ego-reward, the controls): the handshake changes
+  only what a sender believes a teammate holds (``msgutil.sim.mission``);
+- the **quantile set**, if the method does not read it (``reads_quantiles`` False: Always,
+  Never, distance, random), planning does not (``msgutil.sim.planner.PLAN_READS_QUANTILES``)
+  and the cells' thresholds are equal; no random stream has a quantile-set key
+  (``msgutil.sim.streams``).
+
+A method that does not declare an attribute is taken to read it, so a user's method is
+never shared unless it says it may be (``msgutil.sim.controls``). The first cell of a group
+in ``cells()`` order is simulated; every other member is derived from it: the same step
+log, and the same summary with the member's handshake, quantile set and, for another
+quantile set, eq. 5's final estimate over the same measurements (``final_estimate``, the
+computation the simulation itself ends with, so the bytes are those of a simulation).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+
+from msgutil.data.field import Field
+from msgutil.sim import planner
+from msgutil.sim.controls import reads_beliefs, reads_quantiles
+from msgutil.sim.gp import Hyper, Lattice
+from msgutil.sim.mission import MissionResult, final_estimate
+from msgutil.sim.utility import get_utility
+
+
+def share_key(cell, custom_methods: dict | None = None, threshold: float | None = None) -> tuple:
+    """The key of the trajectory ``cell`` (an ``experiment.cells.Cell``) shares with every cell
+    of equal key: its method and seed, plus what the method reads (handshake, quantile set)
+    and the threshold T it is run with (None: not yet known, as when batches are made)."""
+    method = get_utility(cell.method, custom_methods)
+    handshake = cell.handshake if reads_beliefs(method) else None
+    quantile_set = cell.quantile_set if reads_quantiles(method) or planner.PLAN_READS_QUANTILES else None
+    return cell.method, cell.seed, handshake, quantile_set, threshold
+
+
+def groups(cells: Iterable, custom_methods: dict | None = None, threshold_of: Callable | None = None) -> list[list]:
+    """``cells`` grouped by ``share_key`` (groups in the order of their first cell, members in
+    the given order); ``threshold_of(cell)`` gives each cell's T when it is known."""
+    out: dict[tuple, list] = {}
+    for cell in cells:
+        key = share_key(cell, custom_methods, threshold_of(cell) if threshold_of else None)
+        out.setdefault(key, []).append(cell)
+    return list(out.values())
+
+
+def derive(source: MissionResult, cell, quantiles, field: Field, hyper: Hyper) -> MissionResult:
+    """The result of ``cell`` from its group's simulated ``source`` (run with keep_state, so
+    that it holds the first-hand measurements); quantiles: ``cell``'s set, (|Q|,)."""
+    summary = dict(source.summary, handshake=bool(cell.handshake), quantile_set=cell.quantile_set)
+    if cell.quantile_set != source.summary["quantile_set"]:
+        lattice = Lattice(field.x_m, field.y_m, hyper)
+        estimates, truth, rmse = final_estimate(lattice, source.firsthand, field, quantiles)
+        summary |= {"quantiles": [float(q) for q in quantiles], "estimates": estimates.tolist(),
+                    "truth": truth.tolist(), "rmse": rmse}
+    return MissionResult(source.steps, summary)
