@@ -4,14 +4,15 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from conftest import SIM_HYPER, corner_invalid, make_field
 from msgutil.sim.gp import Lattice, LatticeGP
 from msgutil.sim.mission import grid_of
 from msgutil.sim.objective import Objective
-from msgutil.sim.reference import REFERENCE_UTILITIES, DenseGP, reference_greedy_moves
+from msgutil.sim.planner import planning_scores
+from msgutil.sim.reference import D_ROUNDING_RTOL, REFERENCE_UTILITIES, DenseGP, reference_greedy_moves
 from msgutil.sim.utility import (
     UTILITIES,
     Context,
@@ -125,6 +126,21 @@ def assert_same_utility(fast, slow):
 cells = st.sampled_from(VALID)
 
 
+def beyond_the_oracle(model, cell, ctx) -> bool:
+    """Whether a candidate move's score is further from the best than the planner's tie
+    tolerance (tie_rtol |best|) but within the reference's extra rounding allowance for d
+    (reference.D_ROUNDING_RTOL): there the brute-force oracle counts a tie that the planner
+    rightly does not, so the two cannot be compared."""
+    candidates = GRID.neighbours(cell)
+    if not candidates:
+        return False
+    scores = planning_scores(model, candidates, GRID, ctx.objective)
+    best = float(scores.max())
+    rounding = 2 * D_ROUNDING_RTOL * float(np.mean(ctx.objective.se(model)))
+    gap = best - scores
+    return bool(((gap > ctx.tie_rtol * abs(best)) & (gap <= ctx.tie_rtol * abs(best) + rounding)).any())
+
+
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(
     own=st.lists(cells, max_size=6),
@@ -140,6 +156,8 @@ def test_utilities_equal_reference(own, mate_data, mate_cell, msg_cell, q, seed)
     own_before = model_of(own, rng)
     mate = Teammate(mate_cell, model_of(mate_data, rng))
     msg = message_at(msg_cell, rng)
+    if mate.model.n:
+        assume(not any(beyond_the_oracle(m, mate_cell, ctx) for m in (mate.model, msg.added_to(mate.model))))
     for name in sorted(NAMES):
         fast = UTILITIES[name](ctx, msg, own_before, mate)
         slow = REFERENCE_UTILITIES[name](ctx, msg, own_before, mate)
@@ -148,6 +166,22 @@ def test_utilities_equal_reference(own, mate_data, mate_cell, msg_cell, q, seed)
         assert math.isfinite(reward(ctx, msg, own_before, mate)) and reward(ctx, msg, own_before, mate) > 0
         act = action(ctx, msg, own_before, mate)
         assert math.isinf(act) or act == reward(ctx, msg, own_before, mate)
+
+
+def test_a_near_tie_beyond_the_oracle_is_recognised():
+    """A case hypothesis found: without the message, j's two best moves differ by 1.7e-7
+    relative (no tie for the planner, tie_rtol 1e-9), but by less than the reference's
+    rounding allowance in absolute terms (the variance term is ~5e-8), so the reference
+    calls them tied and Action inf; ``beyond_the_oracle`` must exclude exactly this case."""
+    rng = np.random.default_rng(0)
+    ctx = context((0.25, 0.5, 0.75))
+    own_before = model_of([], rng)
+    mate = Teammate((4, 0), model_of([(3, 7), (4, 0)], rng))
+    msg = message_at((0, 2), rng)
+    assert math.isfinite(action(ctx, msg, own_before, mate))
+    assert math.isinf(REFERENCE_UTILITIES["action"](ctx, msg, own_before, mate))
+    assert beyond_the_oracle(mate.model, mate.cell, ctx)
+    assert not beyond_the_oracle(msg.added_to(mate.model), mate.cell, ctx)
 
 
 @pytest.mark.parametrize("seed", range(12))
