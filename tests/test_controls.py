@@ -144,6 +144,20 @@ def test_equal_load_comparison_interpolates_the_utility_at_the_controls_loads():
     assert controls.compare(apart, "reward", "distance")["n_loads"] == 0
 
 
+def test_control_points_at_always_or_never_load_are_left_out():
+    """At Always's load (every message sent) every method is Always, cell for cell: such a
+    control point says nothing, so it is not a common load (nor is Never's)."""
+    endpoints = pd.DataFrame({"method": ["always", "never"], "percentile": np.nan, "attempted_mean": [40.0, 0.0]})
+    utility = curve("reward", [0.0, 20.0, 40.0], [30.0, 10.0, 0.0], 1.0)
+    only_at_ends = pd.concat([endpoints, utility, curve("distance", [0.0, 40.0, 40.0], [50.0, 5.0, 5.0], 1.0)])
+    row = controls.compare(only_at_ends, "reward", "distance")
+    assert row["n_loads"] == 0 and math.isnan(row["difference"])
+    assert set(controls.frontier_claims("p", only_at_ends)["verdict"]) == {"not evaluable"}
+    inside = pd.concat([endpoints, utility, curve("distance", [20.0, 40.0], [15.0, 0.0], 1.0)])
+    row = controls.compare(inside, "reward", "distance")
+    assert row["n_loads"] == 1 and row["load_from"] == row["load_to"] == 20.0 and row["statement"] == controls.BELOW
+
+
 def test_frontier_claims_one_per_utility_method_and_reading_with_no_paper_value():
     table = pd.concat([curve("reward", [10.0, 30.0], [20.0, 0.0], 1.0), curve("action", [10.0, 30.0], [20.0, 0.0], 1.0),
                        curve("distance", [20.0], [15.0], 1.0), curve("random", [20.0], [5.0], 1.0)])

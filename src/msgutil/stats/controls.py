@@ -5,7 +5,10 @@ On a frontier table (``msgutil.stats.frontier``) every swept method has a curve 
 too. Equal load (docs/interpretations.md, "Controls"): at each point of the control's
 curve whose load lies within the load range the utility method's curve covers, the
 utility method's error and its CI bounds are interpolated linearly in load between its
-two neighbouring points (``np.interp``). At that load the utility method is
+two neighbouring points (``np.interp``). A control point at Always's or Never's load (the
+table's ``always`` / ``never`` rows: every message sent, or none) is left out: there every
+method is that endpoint, cell for cell, and the comparison says nothing. At that load
+the utility method is
 
 - *below* the control where its interpolated upper bound is under the control's lower bound,
 - *above* where its interpolated lower bound is over the control's upper bound,
@@ -64,6 +67,11 @@ def utility_methods(table: pd.DataFrame) -> list[str]:
     return [m for m in method_order(swept) if m not in CONTROLS + ENDPOINTS]
 
 
+def endpoint_loads(table: pd.DataFrame) -> list[float]:
+    """The loads of the table's Always and Never rows (all messages sent, none)."""
+    return table.loc[table["method"].isin(ENDPOINTS), "attempted_mean"].astype(float).tolist()
+
+
 def _curve(table: pd.DataFrame, method: str) -> pd.DataFrame:
     rows = table[(table["method"] == method) & table["percentile"].notna()]
     return rows.sort_values(["attempted_mean", "percentile"], kind="stable")
@@ -86,6 +94,7 @@ def compare(table: pd.DataFrame, method: str, control: str, error: str = "rmse_c
         return out
     load = mine["attempted_mean"].to_numpy(dtype=float)
     at = theirs[theirs["attempted_mean"].between(load.min(), load.max())]
+    at = at[~at["attempted_mean"].isin(endpoint_loads(table))]
     at = at[np.isfinite(at[[error, low, high]].to_numpy(dtype=float)).all(axis=1)]
     if at.empty:
         return out
@@ -119,7 +128,7 @@ def statement_text(row: dict, max_load: float) -> str:
     """One comparison in words."""
     m, c, reading = _name(row["method"]), _name(row["control"]), READINGS.get(row["error"], row["error"])
     if row["n_loads"] == 0:
-        return f"- {m} vs {c} ({reading}): no common load range, cannot be told."
+        return f"- {m} vs {c} ({reading}): no common load other than Always's or Never's, cannot be told."
     where = f"at {row['n_loads']} load(s) of {c}'s curve in {row['load_from']:.1f}-{row['load_to']:.1f} of {max_load:g}"
     said = {
         BELOW: f"{m}'s curve lies **below** {c}'s (lower error at equal load, CIs apart at {row['n_below']})",
