@@ -199,3 +199,15 @@ def test_calibrate_records_the_controls_thresholds_snapped_and_serves_them(tmp_p
     observed = stages.read_utilities(csv)["distance"]
     assert served["distance"] == snap(float(np.percentile(observed, 25))) and 0 < served["distance"] <= 1
     assert threshold_for("distance", served) == served["distance"]
+
+
+def test_the_environments_summary_counts_each_statement_and_names_the_told_ones():
+    from msgutil.reports.environments import control_summary  # noqa: PLC0415
+
+    endpoints = pd.DataFrame({"method": ["always", "never"], "percentile": np.nan, "attempted_mean": [40.0, 0.0]})
+    table = pd.concat([endpoints, curve("reward", [10.0, 30.0], [20.0, 0.0], 1.0),
+                       curve("action", [35.0, 40.0], [0.0, 0.0], 1.0),
+                       curve("distance", [20.0, 40.0], [15.0, 0.0], 1.0)])
+    lines = control_summary({"Here": {"frontier": table}, "No frontier": {"frontier": None}})
+    assert lines == ["- Here: of 2 comparisons, 1 below, 1 without a common load; "
+                     "Reward below Distance-only (median of paired RMSE changes vs Always)."]

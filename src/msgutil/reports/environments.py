@@ -8,7 +8,7 @@ import math
 import pandas as pd
 
 from msgutil.stats import controls, frontier as fr
-from msgutil.stats.analysis import format_number
+from msgutil.stats.analysis import DISPLAY_NAMES, format_number
 from msgutil.reports.replication import table_ci_section
 
 
@@ -49,6 +49,30 @@ CLAIMS_INTRO = ("Claims (no paper value; estimate: distance-only's error minus t
                 "its interval: the same mean of the CI gaps, not a 95% CI):")
 
 
+NO_COMMON_LOAD = "without a common load"
+
+
+def control_summary(environments: dict) -> list[str]:
+    """One line per environment with a frontier: how many utility x control x reading
+    comparisons fall under each statement (``controls.compare``; "cannot be told" counted
+    apart from those without a common load), naming those that are told."""
+    lines = []
+    for title, env in environments.items():
+        if env["frontier"] is None:
+            continue
+        found = controls.comparisons(env["frontier"])
+        statement = found["statement"].where(found["n_loads"] > 0, NO_COMMON_LOAD)
+        counts = statement.value_counts()
+        said = ", ".join(f"{counts[s]} {s}" for s in (controls.BELOW, controls.NOT_BELOW, controls.MIXED,
+                                                     controls.UNTOLD, NO_COMMON_LOAD) if s in counts)
+        told = [f"{DISPLAY_NAMES.get(r.method, r.method)} {r.statement} "
+                f"{DISPLAY_NAMES.get(r.control, r.control)} ({controls.READINGS[r.error]})"
+                for r in found.itertuples() if r.statement != controls.UNTOLD]
+        lines.append(f"- {title}: of {len(found)} comparisons, {said or 'none'}"
+                     + (f"; {'; '.join(told)}." if told else "."))
+    return lines
+
+
 def environments_markdown(environments: dict, reported: dict, max_load: float) -> str:
     """results/environments.md: a section per environment (the synthetic default and the real
     scenes) with Table I and its CIs beside the paper's, every claim's verdict and, where one
@@ -65,6 +89,11 @@ def environments_markdown(environments: dict, reported: dict, max_load: float) -
         "whole and as its reservoir alone (study points, 30 seeds each; verdicts as in `study.md`).",
         "",
     ]
+    summary = control_summary(environments)
+    if summary:
+        lines += ["Does a utility beat the controls at equal load? Each utility method against each control "
+                  "and RMSE reading on the frontier (the sections below give each comparison):", "",
+                  *summary, ""]
     for title, env in environments.items():
         lines += [f"## {title} (`{env['point']}`)", ""]
         lines += [table_ci_section(env["table_ci"], reported, f"{title}: Table I with 95% CIs")]
