@@ -12,9 +12,9 @@ from msgutil.stats.analysis import DISPLAY_NAMES, format_number
 from msgutil.reports.replication import table_ci_section
 
 
-def _claims_table(rows: pd.DataFrame) -> list[str]:
-    """One point's claims as a Markdown table: paper value, estimate [CI], verdict."""
-    lines = ["| Claim | Paper | Estimate [95% CI] | p (Holm) | Verdict |", "|:---|---:|---:|---:|:---|"]
+def _claims_table(rows: pd.DataFrame, interval: str = "95% CI") -> list[str]:
+    """One point's claims as a Markdown table: paper value, estimate [interval], verdict."""
+    lines = [f"| Claim | Paper | Estimate [{interval}] | p (Holm) | Verdict |", "|:---|---:|---:|---:|:---|"]
     for r in rows.itertuples(index=False):
         interval = "n/a" if math.isnan(r.estimate) else f"{r.estimate:.4g} [{r.ci_low:.4g}, {r.ci_high:.4g}]"
         lines.append(f"| {r.claim} | {format_number(r.paper_value, '.4g')} | {interval} | "
@@ -105,6 +105,6 @@ def environments_markdown(environments: dict, reported: dict, max_load: float) -
             found = controls.frontier_claims(env["point"], env["frontier"])
             if not found.empty:
                 lines += [CLAIMS_INTRO, ""]
-                lines += _claims_table(found) + [""]
+                lines += _claims_table(found, "mean CI gaps") + [""]
             lines += _frontier_table(env["frontier"]) + [""]
     return "\n".join(lines).rstrip("\n") + "\n"
