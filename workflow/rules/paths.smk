@@ -5,7 +5,7 @@
 import os
 
 from msgutil.config import output_path, raster_path
-from msgutil.experiment.cells import batches
+from msgutil.experiment.cells import batches, cells
 
 
 def cell_sources(root):
@@ -56,8 +56,9 @@ def gp_choice(wildcards):
 
 
 def cell_paths(root, suffix):
-    """Every cell output of a root, e.g. suffix '.json' -> [root/cells/<stem>.json, ...]."""
-    return [f"{root}/cells/{c.stem}{suffix}" for batch in BATCHES[root] for c in batch]
+    """Every cell output of a root in cells() order, whatever the batches (so the collected
+    tables do not depend on them), e.g. suffix '.json' -> [root/cells/<stem>.json, ...]."""
+    return [f"{root}/cells/{c.stem}{suffix}" for c in cells(ROOTS[root])]
 
 
 def batch_config(root, batch):
