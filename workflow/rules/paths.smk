@@ -57,7 +57,8 @@ def gp_choice(wildcards):
 
 def cell_paths(root, suffix):
     """Every cell output of a root in cells() order, whatever the batches (so the collected
-    tables do not depend on them), e.g. suffix '.json' -> [root/cells/<stem>.json, ...]."""
+    tables do not depend on them), e.g. suffix '.json' -> [root/cells/<stem>.json, ...].
+    """
     return [f"{root}/cells/{c.stem}{suffix}" for c in cells(ROOTS[root])]
 
 
