@@ -152,12 +152,7 @@ def simulate_batch(config: dict, field_npz, gp_yaml, thresholds_yaml, batch: lis
     custom = config["experiment"].get("custom_methods")  # a batch's config holds only its cells' methods
     for group in sharing.groups(batch, custom, threshold_of) if share else [[cell] for cell in batch]:
         source = run_mission_for(config, fld, hyper, threshold_of(group[0]), group[0], keep_state=len(group) > 1)
-        for cell in group:
-            quantiles = config["experiment"]["quantile_sets"][cell.quantile_set]
-            try:
-                result = sharing.derive(source, cell, quantiles, fld, hyper)
-            except NumericalError as err:
-                raise NumericalError(f"cell {cell.stem} (derived from {group[0].stem}): {err}") from None
+        for cell, result in sharing.derive(source, group, config["experiment"]["quantile_sets"], fld, hyper):
             write_cell(result, *outputs[cell])
 
 

@@ -16,8 +16,9 @@ A method that does not declare an attribute is taken to read it, so a user's met
 never shared unless it says it may be (``msgutil.sim.controls``). The first cell of a group
 in ``cells()`` order is simulated; every other member is derived from it: the same step
 log, and the same summary with the member's handshake, quantile set and, for another
-quantile set, eq. 5's final estimate over the same measurements (``final_estimate``, the
-computation the simulation itself ends with, so the bytes are those of a simulation).
+quantile set, eq. 5's final estimate over the same measurements (``pooled_mean`` and
+``quantile_errors``, the computation the simulation itself ends with, so the bytes are those
+of a simulation).
 """
 
 from __future__ import annotations
@@ -27,8 +28,8 @@ from collections.abc import Callable, Iterable
 from msgutil.data.field import Field
 from msgutil.sim import planner
 from msgutil.sim.controls import reads_beliefs, reads_quantiles
-from msgutil.sim.gp import Hyper, Lattice
-from msgutil.sim.mission import MissionResult, final_estimate
+from msgutil.sim.gp import Hyper, Lattice, NumericalError
+from msgutil.sim.mission import MissionResult, pooled_mean, quantile_errors
 from msgutil.sim.utility import get_utility
 
 
@@ -52,13 +53,22 @@ def groups(cells: Iterable, custom_methods: dict | None = None, threshold_of: Ca
     return list(out.values())
 
 
-def derive(source: MissionResult, cell, quantiles, field: Field, hyper: Hyper) -> MissionResult:
-    """The result of ``cell`` from its group's simulated ``source`` (run with keep_state, so
-    that it holds the first-hand measurements); quantiles: ``cell``'s set, (|Q|,)."""
-    summary = dict(source.summary, handshake=bool(cell.handshake), quantile_set=cell.quantile_set)
-    if cell.quantile_set != source.summary["quantile_set"]:
-        lattice = Lattice(field.x_m, field.y_m, hyper)
-        estimates, truth, rmse = final_estimate(lattice, source.firsthand, field, quantiles)
-        summary |= {"quantiles": [float(q) for q in quantiles], "estimates": estimates.tolist(),
-                    "truth": truth.tolist(), "rmse": rmse}
-    return MissionResult(source.steps, summary)
+def derive(source: MissionResult, group: list, quantile_sets: dict, field: Field, hyper: Hyper):
+    """(cell, result) of every cell of ``group`` from its simulated ``source`` (run with
+    keep_state, so that it holds the first-hand measurements); quantile_sets: {name:
+    (|Q|,)}. The pooled GP of eq. 5 is solved once for the group, only when another
+    quantile set needs its quantiles."""
+    pooled = None
+    for cell in group:
+        summary = dict(source.summary, handshake=bool(cell.handshake), quantile_set=cell.quantile_set)
+        if cell.quantile_set != source.summary["quantile_set"]:
+            if pooled is None:
+                pooled = pooled_mean(Lattice(field.x_m, field.y_m, hyper), source.firsthand)
+            quantiles = quantile_sets[cell.quantile_set]
+            try:
+                estimates, truth, rmse = quantile_errors(pooled, field, quantiles)
+            except NumericalError as err:
+                raise NumericalError(f"cell {cell.stem} (derived from {group[0].stem}): {err}") from None
+            summary |= {"quantiles": [float(q) for q in quantiles], "estimates": estimates.tolist(),
+                        "truth": truth.tolist(), "rmse": rmse}
+        yield cell, MissionResult(source.steps, summary)

@@ -113,8 +113,18 @@ def final_estimate(
 
     Returns (estimates (|Q|,), truth (|Q|,), RMSE).
     """
+    return quantile_errors(pooled_mean(lattice, measurements, gp_class), field, quantiles)
+
+
+def pooled_mean(lattice: Lattice, measurements, gp_class=LatticeGP) -> np.ndarray:
+    """(ny, nx) posterior mean over X# of the GP pooling every (rows, cols, y) measurement."""
     rows, cols, y = (np.concatenate(parts) for parts in zip(*measurements))
-    pooled = gp_class.pooled_mean_lattice(lattice, rows, cols, y)
+    return gp_class.pooled_mean_lattice(lattice, rows, cols, y)
+
+
+def quantile_errors(pooled: np.ndarray, field: Field, quantiles) -> tuple[np.ndarray, np.ndarray, float]:
+    """The quantiles of ``pooled`` (ny, nx) over the valid points against the field's:
+    (estimates (|Q|,), truth (|Q|,), RMSE)."""
     valid = field.valid_points()
     estimates = np.quantile(pooled[valid], quantiles)
     truth = np.quantile(field.values[valid], quantiles)
