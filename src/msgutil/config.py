@@ -250,18 +250,13 @@ TEAM_METHODS = ["always", "never"]  # the only cells match_team may read
 NO_CONTROLS = {"controls": [], "custom_methods": {}}  # the match candidates run no control
 
 
-def _without_controls(point: dict) -> dict:
-    """A match candidate's configuration: ``NO_CONTROLS`` set, not merged (merging the empty
-    mapping would keep a user's custom_methods)."""
-    point["experiment"] |= NO_CONTROLS
-    return validate(point)
-
-
-def _point(base: dict, name: str, overrides: dict, out_dir: str, seeds: int) -> dict:
-    """One study point: ``base`` with ``overrides`` merged in, validated, writing to out_dir."""
+def _point(base: dict, name: str, overrides: dict, out_dir: str, seeds: int, experiment: dict | None = None) -> dict:
+    """One study point: ``base`` with ``overrides`` merged in and the ``experiment`` keys set
+    (not merged: merging an empty mapping would keep the base's), validated, writing to out_dir."""
     if any(key in overrides for key in ("output", "study")):
         raise ConfigError(f"config key study.points.{name}: output and study are set by the study, not by a point")
     point = deep_merge({k: v for k, v in base.items() if k != "study"}, overrides)
+    point.setdefault("experiment", {}).update(experiment or {})
     point["output"] = {"dir": out_dir}
     if "seeds" not in overrides.get("experiment", {}):
         point.setdefault("experiment", {})["seeds"] = list(range(seeds))
@@ -343,8 +338,8 @@ def match_candidates(config: dict) -> dict:
     study = config["study"]
     always_only = {"experiment": {"methods": ["always"], "handshake": [False]}}
     return {
-        name: _without_controls(
-            _point(config, name, {"scene": scene} | always_only, f"{study['dir']}/match/{name}", study["seeds"]))
+        name: _point(config, name, {"scene": scene} | always_only, f"{study['dir']}/match/{name}", study["seeds"],
+                     NO_CONTROLS)
         for name, scene in match_grid(config).items()
     }
 
@@ -372,8 +367,7 @@ def match_team_candidates(config: dict) -> dict:
         return {}
     only = {"experiment": {"methods": TEAM_METHODS, "handshake": [False], "seeds": list(range(team["seeds"]))}}
     return {
-        name: _without_controls(
-            _point(config, name, overrides | only, f"{study['dir']}/match_team/{name}", study["seeds"]))
+        name: _point(config, name, overrides | only, f"{study['dir']}/match_team/{name}", study["seeds"], NO_CONTROLS)
         for name, overrides in match_team_grid(config).items()
     }
 
