@@ -329,3 +329,24 @@ def _fit_out(pipeline, tmp_path, gp):
     out = tmp_path / "gp.yaml"
     pipeline.fit_gp(_fit_config(**gp), tmp_path / "field.npz", out)
     return out
+
+
+def test_utilities_csv_has_the_bytes_pandas_writes(tmp_path, observed):
+    """write_utilities against pandas' to_csv (the writer it replaces), on the observed
+    utilities plus the values a float format can trip on: inf, NaN, -0.0, subnormal,
+    huge, and a name that needs quoting."""
+    import pandas as pd
+    from msgutil.stages.calibration import read_utilities, write_utilities
+
+    edge = {"reward": np.array([np.inf, -np.inf, np.nan, -0.0, 5e-324, 1.7976931348623157e308, 0.1 + 0.2])}
+    cases = observed | {'odd, "name"': edge}
+    write_utilities(cases, tmp_path / "ours.csv")
+    frame = pd.concat(
+        [pd.DataFrame({"quantile_set": s, "utility": name, "value": values})
+         for s, by_name in cases.items() for name, values in by_name.items()],
+        ignore_index=True,
+    )
+    frame.to_csv(tmp_path / "pandas.csv", index=False, float_format="%.17g")
+    assert (tmp_path / "ours.csv").read_bytes() == (tmp_path / "pandas.csv").read_bytes()
+    back = read_utilities(tmp_path / "ours.csv")
+    assert_allclose(back["reward"][-len(edge["reward"]):], edge["reward"], rtol=0, atol=0)

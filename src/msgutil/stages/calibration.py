@@ -10,7 +10,8 @@ Each stage receives only the configuration keys its rule passes
 
 from __future__ import annotations
 
-import pandas as pd
+import csv
+import math
 
 from msgutil import numerics
 from msgutil.data.field import Field
@@ -101,16 +102,20 @@ def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None
         )
         chosen = chosen | own
     experiment.write_yaml(record | _snapped(chosen), out_yaml)
-    frame = pd.concat(
-        [
-            pd.DataFrame({"quantile_set": set_name, "utility": name, "value": values})
-            for set_name, by_name in observed.items()
-            for name, values in by_name.items()
-        ],
-        ignore_index=True,
-    )
-    with atomic_path(out_utilities) as tmp:
-        frame.to_csv(tmp, index=False, float_format="%.17g")
+    write_utilities(observed, out_utilities)
+
+
+def write_utilities(observed: dict, out_csv) -> None:
+    """The utilities CSV: a row (quantile_set, utility, value) per observation of
+    ``observed`` ({set: {utility: (m,) values}}), values as ``%.17g`` and NaN empty, the
+    bytes of pandas' ``to_csv(index=False, float_format="%.17g")`` without importing pandas
+    (0.3 s of the calibrate job's start-up)."""
+    with atomic_path(out_csv) as tmp, open(tmp, "w", newline="") as out:
+        writer = csv.writer(out, lineterminator="\n")
+        writer.writerow(["quantile_set", "utility", "value"])
+        for set_name, by_name in observed.items():
+            for name, values in by_name.items():
+                writer.writerows([set_name, name, "" if math.isnan(v) else "%.17g" % v] for v in values)
 
 
 def _snapped(thresholds: dict) -> dict:
@@ -121,6 +126,8 @@ def _snapped(thresholds: dict) -> dict:
 
 def read_utilities(path) -> dict:
     """{utility name: (m,) observed values over all quantile sets} from calibrate's CSV."""
+    import pandas as pd  # noqa: PLC0415 - fit_gp and calibrate, on the critical path, never need it
+
     frame = pd.read_csv(path)
     return {name: group["value"].to_numpy(dtype=float) for name, group in frame.groupby("utility", sort=True)}
 
