@@ -1,5 +1,6 @@
 """rule fit_gp: GP hyperparameters from the pilot survey (the team-matched length scale from its choice)."""
 
+import scipy.optimize  # noqa: F401 - the fit imports it inside; here its import is start-up (msgutil.jobs)
 from msgutil.stages import calibration
 from msgutil.jobs import job
 

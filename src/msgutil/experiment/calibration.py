@@ -14,7 +14,6 @@ from __future__ import annotations
 import numpy as np
 from scipy.linalg import cho_solve, cholesky
 from scipy.linalg.lapack import dpotri
-from scipy.optimize import minimize
 
 from msgutil.data.field import Field
 from msgutil.numerics import snap
@@ -119,6 +118,8 @@ def fit_hyper(field: Field, rows, cols, y, noise_var: float, init: Hyper, length
     (``profiled_nll_and_grad``) then runs from the best of them to FIT_GTOL.
     Returns (hyper, log marginal likelihood).
     """
+    from scipy.optimize import minimize  # noqa: PLC0415 - 0.13 s to import; calibrate never needs it
+
     y = np.asarray(y, dtype=float)
     x, yy = field.x_m[np.asarray(cols)], field.y_m[np.asarray(rows)]
     sq_dist = (x[:, None] - x[None, :]) ** 2 + (yy[:, None] - yy[None, :]) ** 2

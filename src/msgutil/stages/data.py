@@ -1,23 +1,26 @@
 """The data stages: the synthetic scene and the field (raster -> field.npz and its quick-look).
 
-On the critical path: no plotting or statistics is imported at module level (the
-quick-look imports matplotlib inside ``field``, the one stage that draws).
+On the critical path: no plotting, statistics or simulation is imported at module level
+(the quick-look imports matplotlib inside ``field``, the one stage that draws, and the
+synthetic scene scipy.ndimage inside ``scene``).
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
+import yaml
+
 from msgutil.data import provenance
-from msgutil.data.scene import make_scene
 from msgutil.data.water import masked_field
-from msgutil.experiment import cells as experiment
 
 
 def scene(config: dict, out_tif, choice_yaml=None) -> None:
     """Write the synthetic lake scene; with ``choice_yaml`` (match_environment's output)
     its chosen scene settings replace the configured ones."""
-    s = config["scene"] | (experiment.read_yaml(choice_yaml)["scene"] if choice_yaml else {})
+    from msgutil.data.scene import make_scene  # noqa: PLC0415 - scipy.ndimage: the field job never needs it
+
+    s = config["scene"] | (yaml.safe_load(Path(choice_yaml).read_text())["scene"] if choice_yaml else {})
     Path(out_tif).parent.mkdir(parents=True, exist_ok=True)
     make_scene(
         out_tif,
