@@ -5,7 +5,9 @@ A failing job's traceback lands in its log as well as on the console. A job that
 finishes writes its run time, measured inside the job (after the script's imports, so
 without Python's start-up), to ``<log stem>.runtime.json`` beside its log; ``msgutil
 bench`` (section ``dag``) reads these to compute a run's ideal. Logs are not outputs, so
-no output changes.
+no output changes. A stage that imports a heavy dependency inside a function (so that the
+other jobs of its module skip it) has its script import that dependency first, so that
+its import counts as start-up, not run time.
 """
 
 from __future__ import annotations

@@ -2,6 +2,7 @@
 
 from pathlib import Path
 
+import seaborn  # noqa: F401 - the plotting stack (msgutil.reports.plots); here its import is start-up (msgutil.jobs)
 from msgutil.stages import outputs
 from msgutil.jobs import job
 
