@@ -11,7 +11,7 @@ from scipy.stats import norm
 from conftest import SIM_HYPER, corner_invalid, make_field
 from msgutil.sim.gp import Lattice, LatticeGP
 from msgutil.sim.mission import grid_of
-from msgutil.sim.objective import Objective, quantile_se
+from msgutil.sim.objective import EXP_TINY_BELOW, INV_SQRT_2PI, Objective, _quantiles, _std_ddof1, quantile_se
 from msgutil.sim.planner import MOVES, best_moves, plan, planning_scores
 from msgutil.sim.reference import D_ROUNDING_RTOL, DenseGP, ReferenceObjective, reference_quantile_se
 from msgutil.sim.streams import stream
@@ -85,6 +85,62 @@ def test_empty_model_se_is_zero():
         prior = LatticeGP(Lattice(field.x_m, field.y_m, hyper))
         objective = Objective((0.5, 0.9, 0.99), field.valid_points(), 1e-6)
         assert_array_equal(objective.se(prior), 0.0)
+
+
+
+def direct_quantile_se(values, q):
+    """quantile_se written out: np.std, np.quantile and every kernel term exp(-0.5 z z) computed in full."""
+    n = len(values)
+    h = np.std(values, ddof=1) * n ** (-1.0 / 5.0)
+    sums = []
+    for at in np.quantile(values, q):
+        z = (at - values) / h
+        sums.append(np.exp(z * -0.5 * z).sum())
+    return np.sqrt(np.asarray(q) * (1.0 - np.asarray(q)) / n) / (np.array(sums) * (INV_SQRT_2PI / (n * h)))
+
+
+@pytest.mark.parametrize("q", QUANTILE_SETS)
+@pytest.mark.parametrize("kind", ["normal", "lognormal", "outlier"])
+def test_quantile_se_bit_for_bit_with_and_without_tiny_terms(kind, q):
+    """The shortcuts (no tiny term decided at the extremes, bounds of the tiny terms, the quantiles'
+    and the deviation's own arithmetic) give exactly the direct computation's bits."""
+    rng = np.random.default_rng(len(kind))
+    values = {"normal": rng.normal(size=2000), "lognormal": rng.lognormal(0, 1.5, 15625),
+              "outlier": np.r_[rng.normal(size=999), 60.0]}[kind]
+    h = np.std(values, ddof=1) * len(values) ** (-0.2)
+    lowest = min((((at - values) / h) ** 2 * -0.5).min() for at in np.quantile(values, q))
+    assert (lowest < EXP_TINY_BELOW) == (kind != "normal")  # both branches are exercised
+    assert_array_equal(quantile_se(values, q), direct_quantile_se(values, q))
+
+
+
+@pytest.mark.parametrize("q", [0.9993, 0.99929])
+def test_quantile_se_where_tiny_terms_decide_the_sum(q):
+    """999 zeros and a one: the quantile sits 37-38 bandwidths from the zeros, so the tiny terms
+    are all the density (0.9993) or move its last bit (0.99929); the bounds disagree and the
+    terms are computed in full."""
+    values = np.r_[np.zeros(999), 1.0]
+    assert_array_equal(quantile_se(values, [q]), direct_quantile_se(values, [q]))
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_quantiles_and_std_bit_for_bit(seed):
+    rng = np.random.default_rng(seed)
+    values = rng.lognormal(0, 1, int(rng.integers(2, 3000)))
+    q = np.r_[0.0, rng.uniform(size=40), 0.5, 1.0]
+    assert_array_equal(_quantiles(values, q), np.quantile(values, q))
+    assert _std_ddof1(values) == np.std(values, ddof=1)
+
+
+def test_whole_lattice_se_is_the_gathered_se():
+    """With every lattice point valid, se reads the mean lattice as a view: the same values in the same order."""
+    field = make_field(8, 3, seed=2)
+    lattice = Lattice(field.x_m, field.y_m, SIM_HYPER)
+    gp = random_model(np.random.default_rng(3), field, lattice, 4)
+    assert field.valid_points().all()
+    for valid in (field.valid_points(), corner_invalid(8).repeat(3, 0).repeat(3, 1) == 0):
+        assert_array_equal(Objective((0.5, 0.9, 0.99), valid, 1e-6).se(gp),
+                           quantile_se(gp.mean_lattice[valid], (0.5, 0.9, 0.99)))
 
 
 def random_model(rng, field, lattice, n_cells, gp_class=LatticeGP):

@@ -12,6 +12,7 @@ utility inf or NaN; it raises NumericalError instead of deciding a broadcast.
 
 from __future__ import annotations
 
+import math
 import weakref
 
 import numpy as np
@@ -33,21 +34,29 @@ def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
     """
     n = len(values)
     q = np.asarray(quantiles, dtype=float)
-    if values.min() == values.max():  # constant: zero-bandwidth KDE, se defined as 0
+    low, high = values.min(), values.max()
+    if low == high:  # constant: zero-bandwidth KDE, se defined as 0
         return np.zeros(len(q))  # (np.std of a constant array can be ~1e-17, not 0)
-    spread = np.std(values, ddof=1)
-    bandwidth = spread * n ** (-1.0 / 5.0)
+    bandwidth = _std_ddof1(values) * n ** (-1.0 / 5.0)
     at = _quantiles(values, q)
-    sums = np.array([_kernel_sum(a, values, bandwidth) for a in at.tolist()])
+    sums = np.array([_kernel_sum(a, values, bandwidth, low, high) for a in at.tolist()])
     density = sums * (INV_SQRT_2PI / (n * bandwidth))
     if not (density > 0).all():
         bad = ~(density > 0)
         raise NumericalError(
             f"objective: the KDE density at quantiles {q[bad].tolist()} is {density[bad].tolist()} "
-            f"(bandwidth {bandwidth:g} over {n} values in [{values.min():g}, {values.max():g}]); "
+            f"(bandwidth {bandwidth:g} over {n} values in [{low:g}, {high:g}]); "
             "the quantile standard error would be infinite"
         )
     return np.sqrt(q * (1.0 - q) / n) / density
+
+
+def _std_ddof1(values: np.ndarray) -> np.float64:
+    """np.std(values (n,), ddof=1), bit for bit: numpy's operations in its order, without its dispatch."""
+    n = len(values)
+    deviation = values - values.sum() / n
+    np.square(deviation, out=deviation)
+    return np.sqrt(deviation.sum() / (n - 1))
 
 
 def _quantiles(values: np.ndarray, q: np.ndarray) -> np.ndarray:
@@ -57,28 +66,29 @@ def _quantiles(values: np.ndarray, q: np.ndarray) -> np.ndarray:
     virtual index (n - 1) q and also at 0 and n - 1 (to find NaNs); the last two
     cost a third of the time and are left out: a NaN sorts last, so one is
     present iff it is at or beyond the last partition index. The bounds and the
-    interpolation a + (b - a) g, or b - (b - a) (1 - g) where g >= 0.5, are numpy's.
+    interpolation a + (b - a) g, or b - (b - a) (1 - g) where g >= 0.5, are numpy's,
+    on float scalars (the same IEEE operations as its elementwise ones).
     """
     n = len(values)
-    virtual = (n - 1) * q
-    prev = np.floor(virtual)
-    after = prev + 1
-    prev[virtual >= n - 1] = after[virtual >= n - 1] = n - 1
-    prev[virtual < 0] = after[virtual < 0] = 0
-    prev, after = prev.astype(np.intp), after.astype(np.intp)
-    kth = np.unique(np.concatenate([prev, after]))
+    virtual = [(n - 1) * float(p) for p in q]
+    prev = [n - 1 if v >= n - 1 else 0 if v < 0 else math.floor(v) for v in virtual]
+    after = [n - 1 if v >= n - 1 else 0 if v < 0 else math.floor(v) + 1 for v in virtual]
+    kth = sorted({*prev, *after})
     x = values.copy()
     x.partition(kth)
     if np.isnan(x[kth[-1]:]).any():
         return np.full(len(q), np.nan)
-    gamma = virtual - prev
-    a, b = x[prev], x[after]
-    diff = b - a
-    return np.where(gamma >= 0.5, b - diff * (1 - gamma), a + diff * gamma)
+    out = []
+    for v, i, j in zip(virtual, prev, after):
+        gamma = v - i
+        a, b = x[i], x[j]
+        diff = b - a
+        out.append(b - diff * (1 - gamma) if gamma >= 0.5 else a + diff * gamma)
+    return np.array(out)
 
 
-def _kernel_sum(at: float, values: np.ndarray, bandwidth: float) -> float:
-    """sum of exp(-0.5 z z), z = (at - values) / bandwidth, over values (n,), bit for bit.
+def _kernel_sum(at: float, values: np.ndarray, bandwidth: float, low: float, high: float) -> float:
+    """sum of exp(-0.5 z z), z = (at - values) / bandwidth, over values (n,) in [low, high], bit for bit.
 
     One quantile at a time keeps the temporaries at n values, which the
     allocator reuses (|Q| n values are fresh pages on every call). The terms
@@ -86,18 +96,19 @@ def _kernel_sum(at: float, values: np.ndarray, bandwidth: float) -> float:
     normal exponential), bounds of their true values: rounded addition is
     monotone and both sums take numpy's pairwise order over the same array, so
     when they agree they equal the sum of the true terms; otherwise the terms
-    are computed in full.
+    are computed in full. Under rounding -0.5 z z is still monotone in |at - v|,
+    so whether any term is tiny is decided at low and high, on float scalars.
     """
     w = _exponents(at, values, bandwidth)
+    if _exponent(at, low, bandwidth) >= EXP_TINY_BELOW and _exponent(at, high, bandwidth) >= EXP_TINY_BELOW:
+        return np.exp(w, out=w).sum()  # no tiny term (a NaN takes the general path below)
     tiny = w < EXP_TINY_BELOW
-    if not tiny.any():
-        return np.exp(w, out=w).sum()
     np.copyto(w, -700.0, where=tiny)
-    high = np.exp(w, out=w).sum()
+    high_sum = np.exp(w, out=w).sum()
     np.copyto(w, 0.0, where=tiny)
-    low = w.sum()
-    if low == high:
-        return low
+    low_sum = w.sum()
+    if low_sum == high_sum:
+        return low_sum
     return np.exp(_exponents(at, values, bandwidth)).sum()  # the bounds differ (or the sum is NaN)
 
 
@@ -110,6 +121,12 @@ def _exponents(at: float, values: np.ndarray, bandwidth: float) -> np.ndarray:
     return w
 
 
+def _exponent(at: float, value: float, bandwidth: float) -> float:
+    """-0.5 z z of one value, in ``_exponents``' order of operations."""
+    z = (at - value) / bandwidth
+    return z * -0.5 * z
+
+
 class Objective:
     """eq. 2 for one quantile set over the valid lattice points.
 
@@ -119,13 +136,16 @@ class Objective:
     def __init__(self, quantiles, valid: np.ndarray, c: float):
         self.quantiles = np.asarray(quantiles, dtype=float)
         self.valid = valid
+        self._all_valid = bool(valid.all())  # X# is the whole lattice: its values are a view, not a gather
         self.c = c
         self._se_cache: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
     def se(self, gp: LatticeGP) -> np.ndarray:
         """(|Q|,) se of the model's predicted quantiles over X# (memoised per model)."""
         if gp not in self._se_cache:
-            self._se_cache[gp] = quantile_se(gp.mean_lattice[self.valid], self.quantiles)
+            mean = gp.mean_lattice
+            values = mean.reshape(-1) if self._all_valid else mean[self.valid]  # the same values, in C order
+            self._se_cache[gp] = quantile_se(values, self.quantiles)
         return self._se_cache[gp]
 
     def value(self, before: LatticeGP, after: LatticeGP, rows, cols) -> float:
