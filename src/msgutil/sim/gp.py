@@ -69,7 +69,8 @@ class Lattice:
         Gathers columns, then rows (two ``take`` calls are much faster than
         ``np.ix_``); the entries are s^2 Ky[r, r'] * Kx[c, c'] either way.
         """
-        return self._s2_ky.take(rows_b, 1).take(rows_a, 0) * self.Kx.take(cols_b, 1).take(cols_a, 0)
+        out = self._s2_ky.take(rows_b, 1).take(rows_a, 0)
+        return np.multiply(out, self.Kx.take(cols_b, 1).take(cols_a, 0), out=out)
 
 
 def _solve_lower(corner: np.ndarray, b: np.ndarray, trans: int = 0) -> np.ndarray:
@@ -187,7 +188,8 @@ class LatticeGP:
         for lower, corner in self.blocks:
             start, stop = lower.shape[1], lower.shape[1] + len(corner)
             if start >= done:
-                out[start:stop] = _solve_lower(corner, rhs[start - done:stop - done] - lower @ out[:start])
+                b = rhs[start - done:stop - done]  # minus nothing for the first block (b - 0 would be b)
+                out[start:stop] = _solve_lower(corner, b - lower @ out[:start] if start else b)
         return out
 
     def whitened(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
