@@ -126,9 +126,9 @@ class Scatter:
 
 def _posterior_mean(lattice: Lattice, scatter: Scatter, alpha: np.ndarray) -> np.ndarray:
     """(ny, nx) read-only m + K(X#, X) alpha for weights alpha (n,) at the scattered points."""
-    out = lattice.hyper.mean + lattice.hyper.signal_var * (
-        lattice.Ky[:, scatter.used_rows] @ scatter.sum_at(alpha) @ lattice.Kx[:, scatter.used_cols].T
-    )
+    out = lattice.Ky[:, scatter.used_rows] @ scatter.sum_at(alpha) @ lattice.Kx[:, scatter.used_cols].T
+    out *= lattice.hyper.signal_var  # m + s^2 (...), in place
+    out += lattice.hyper.mean
     out.flags.writeable = False
     return out
 
@@ -236,7 +236,9 @@ class LatticeGP:
         parts = [(np.asarray(r), np.asarray(c), np.asarray(v, dtype=float)) for r, c, v in parts]
         rows, cols, y = (np.concatenate(column) for column in zip(*parts))
         k_new = lat.kernel(rows, cols, rows, cols) + hyp.noise_var * np.eye(len(y))
-        cross = np.hstack(self.whitened_sets([(r, c) for r, c, _ in parts]))  # (n, m) = L^-1 K(X, new)
+        solved = self.whitened_sets([(r, c) for r, c, _ in parts])
+        # (n, m) = L^-1 K(X, new), C-contiguous as np.hstack makes it (which would copy even one part)
+        cross = solved[0] if len(solved) == 1 and solved[0].flags.c_contiguous else np.hstack(solved)
         try:
             corner = _cholesky_lower(k_new - cross.T @ cross)
         except LinAlgError as err:
