@@ -16,8 +16,8 @@ def _claims_table(rows: pd.DataFrame, interval: str = "95% CI") -> list[str]:
     """One point's claims as a Markdown table: paper value, estimate [interval], verdict."""
     lines = [f"| Claim | Paper | Estimate [{interval}] | p (Holm) | Verdict |", "|:---|---:|---:|---:|:---|"]
     for r in rows.itertuples(index=False):
-        interval = "n/a" if math.isnan(r.estimate) else f"{r.estimate:.4g} [{r.ci_low:.4g}, {r.ci_high:.4g}]"
-        lines.append(f"| {r.claim} | {format_number(r.paper_value, '.4g')} | {interval} | "
+        estimate = "n/a" if math.isnan(r.estimate) else f"{r.estimate:.4g} [{r.ci_low:.4g}, {r.ci_high:.4g}]"
+        lines.append(f"| {r.claim} | {format_number(r.paper_value, '.4g')} | {estimate} | "
                      f"{format_number(r.p_holm, '.3g')} | **{r.verdict}** |")
     return lines
 
