@@ -10,7 +10,6 @@
 import os
 import re
 import sys
-import threading
 
 from snakemake.exceptions import WorkflowError
 
@@ -173,15 +172,3 @@ RULE_KEYS = {
 def params_for(rule_name):
     """A params function: the keys RULE_KEYS[rule_name] of the job's root configuration."""
     return lambda wildcards: subset(ROOTS[wildcards.root], RULE_KEYS[rule_name])
-
-
-def cancel_scheduler_timers():
-    """Cancel Snakemake's pending scheduler timers (for the onsuccess and onerror hooks).
-
-    The scheduler starts a 1 s ``threading.Timer`` (its job-rate re-evaluation) in each
-    round that starts a job, and Python waits for every live Timer at exit, so a run
-    ended about a second after its last job (the round of the ``all`` job). When the
-    hooks run, the scheduler has returned and the timers have nothing left to wake."""
-    for thread in threading.enumerate():
-        if isinstance(thread, threading.Timer):
-            thread.cancel()
