@@ -2,7 +2,28 @@
 
 from __future__ import annotations
 
+import _thread
+import signal
 import threading
+
+
+def handle_sigterm_off_main_thread(scheduler) -> None:
+    """Let SIGTERM stop the run whatever the main thread is doing (for the onstart hook).
+
+    Snakemake's SIGTERM handler, ``JobScheduler.exit_gracefully`` (finish the running jobs,
+    start no new one), takes the scheduler's lock. Python runs signal handlers in the main
+    thread, and the main thread holds that lock while it selects jobs (the ILP solve, a
+    CBC subprocess) and while it records finished ones, so a SIGTERM arriving then waited
+    forever for a lock its own thread held: a run ignored SIGTERM (py-spy:
+    ``exit_gracefully`` above ``run_selector`` and the CBC solve). This handler calls
+    ``scheduler.exit_gracefully`` in a new thread, which waits for the lock until the main
+    thread releases it. ``_thread.start_new_thread`` takes no lock the interrupted main
+    thread could hold (``threading.Thread.start`` does)."""
+
+    def handler(signum, frame):
+        _thread.start_new_thread(scheduler.exit_gracefully, ())
+
+    signal.signal(signal.SIGTERM, handler)
 
 
 def cancel_scheduler_timers() -> None:
