@@ -5,6 +5,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from conftest import SIM_HYPER, corner_invalid, make_field
+from msgutil import files
 from msgutil.experiment import calibration, cells as experiment
 from msgutil.numerics import snap
 from msgutil.sim.gp import Hyper
@@ -42,7 +43,7 @@ def test_no_finite_utility_is_a_clear_error():
 
 def test_read_thresholds_prefers_the_quantile_set_pair(tmp_path):
     path = tmp_path / "thresholds.yaml"
-    experiment.write_yaml(
+    files.write_yaml(
         {"reward": 1.0, "ego_reward": 2.0, "by_quantile_set": {"high": {"reward": 3.0, "ego_reward": 4.0}}}, path
     )
     assert experiment.read_thresholds(path, "high") == {"reward": 3.0, "ego_reward": 4.0}
@@ -232,7 +233,7 @@ def test_read_thresholds_serves_per_method_thresholds(tmp_path):
     from msgutil.sim.utility import threshold_for
 
     path = tmp_path / "thresholds.yaml"
-    experiment.write_yaml(
+    files.write_yaml(
         {
             "reward": 1.0, "ego_reward": 2.0, "action": 5.0,
             "by_quantile_set": {"high": {"reward": 3.0, "ego_reward": 4.0, "action": 6.0, "own_rounds": {}}},
@@ -263,10 +264,10 @@ def test_calibrate_stage_writes_per_method_own_run_thresholds(tmp_path, per_set)
     )
     config["experiment"]["quantile_sets"] = {"high": SETS["high"]}
     FIELD.save(tmp_path / "field.npz")
-    experiment.write_yaml(vars(SIM_HYPER), tmp_path / "gp.yaml")
+    files.write_yaml(vars(SIM_HYPER), tmp_path / "gp.yaml")
     out = tmp_path / "thresholds.yaml"
     pipeline.calibrate(config, tmp_path / "field.npz", tmp_path / "gp.yaml", out, tmp_path / "utilities.csv")
-    data = experiment.read_yaml(out)
+    data = files.read_yaml(out)
     assert (data["runs"], data["statistic"]) == ("own", "per_teammate")
     entry = data["by_quantile_set"]["high"] if per_set else data
     served = experiment.read_thresholds(out, "high")
@@ -298,7 +299,7 @@ def test_fit_gp_holds_the_fixed_hyperparameters_and_keeps_the_free_fits_others(t
     pipeline.fit_gp(_fit_config(), tmp_path / "field.npz", tmp_path / "free.yaml")
     pipeline.fit_gp(_fit_config(fixed={"length_scale_m": 20}), tmp_path / "field.npz", tmp_path / "l20.yaml")
     pipeline.fit_gp(_fit_config(fixed={"mean": 0}), tmp_path / "field.npz", tmp_path / "zero.yaml")
-    free, l20, zero = (experiment.read_yaml(tmp_path / f"{n}.yaml") for n in ("free", "l20", "zero"))
+    free, l20, zero = (files.read_yaml(tmp_path / f"{n}.yaml") for n in ("free", "l20", "zero"))
     assert "free_fit" not in free and l20["fixed"] == {"length_scale_m": 20}
     assert l20["free_fit"] == zero["free_fit"] == free["raw"]
     assert (l20["length_scale_m"], l20["signal_var"], l20["mean"]) == (20.0, free["signal_var"], free["mean"])
@@ -317,12 +318,12 @@ def test_a_fit_on_a_bound_is_an_error_naming_the_key_unless_held(tmp_path):
         calibration.check_interior(Hyper(3.0, 10.0, 0.3, 1e-4), (0.5, 200.0))
     calibration.check_interior(free, (0.5, 200.0))
     calibration.check_interior(Hyper(0.5, 0.03, 0.3, 1e-4), (0.5, 200.0), held={"length_scale_m": 0.5})
-    lower = experiment.read_yaml(_fit_out(pipeline, tmp_path, {}))["length_scale_m"]
+    lower = files.read_yaml(_fit_out(pipeline, tmp_path, {}))["length_scale_m"]
     with pytest.raises(ValueError, match="gp.length_scale_bounds_m"):
         _fit_out(pipeline, tmp_path, {"length_scale_bounds_m": [1.5 * lower, 200.0]})
     held = _fit_out(pipeline, tmp_path, {"length_scale_bounds_m": [1.5 * lower, 200.0],
                                          "fixed": {"length_scale_m": 1.5 * lower}})
-    assert experiment.read_yaml(held)["length_scale_m"] == snap(1.5 * lower)
+    assert files.read_yaml(held)["length_scale_m"] == snap(1.5 * lower)
 
 
 def _fit_out(pipeline, tmp_path, gp):

@@ -176,6 +176,7 @@ def test_frontier_claims_one_per_utility_method_and_reading_with_no_paper_value(
 
 @pytest.mark.parametrize("per_set", [False, True])
 def test_calibrate_records_the_controls_thresholds_snapped_and_serves_them(tmp_path, per_set):
+    from msgutil import files
     from msgutil.experiment import cells as experiment
     from msgutil.numerics import snap
     from msgutil.stages import calibration as stages
@@ -188,10 +189,10 @@ def test_calibrate_records_the_controls_thresholds_snapped_and_serves_them(tmp_p
     })
     field = make_field(8, 3, extent=(40.0, 40.0), seed=5, invalid=corner_invalid(8))
     field.save(tmp_path / "field.npz")
-    experiment.write_yaml(vars(SIM_HYPER), tmp_path / "gp.yaml")
+    files.write_yaml(vars(SIM_HYPER), tmp_path / "gp.yaml")
     out, csv = tmp_path / "thresholds.yaml", tmp_path / "utilities.csv"
     stages.calibrate(config, tmp_path / "field.npz", tmp_path / "gp.yaml", out, csv)
-    data = experiment.read_yaml(out)
+    data = files.read_yaml(out)
     assert data["controls"] == ["distance", "mine"]
     entry = data["by_quantile_set"]["extrema"] if per_set else data
     served = experiment.read_thresholds(out, "extrema")

@@ -22,7 +22,7 @@ from types import SimpleNamespace
 import pandas as pd
 import pytest
 
-from msgutil import config, numerics
+from msgutil import config, files, numerics
 from msgutil.experiment import calibration, cells as experiment
 from msgutil.numerics import commit
 from msgutil.sim import mission
@@ -146,8 +146,8 @@ def test_the_perturbation_reaches_the_cells(small_runs):
     reference, out = small_runs[0.0][1], small_runs[1.0][1]
     for name in ("gp.yaml", "thresholds.yaml", "cells.parquet"):
         assert (out / name).read_bytes() != (reference / name).read_bytes(), name
-    raw = experiment.read_yaml(out / "gp.yaml")["raw"]
-    assert raw["length_scale_m"] != experiment.read_yaml(reference / "gp.yaml")["raw"]["length_scale_m"]
+    raw = files.read_yaml(out / "gp.yaml")["raw"]
+    assert raw["length_scale_m"] != files.read_yaml(reference / "gp.yaml")["raw"]["length_scale_m"]
 
 
 def _raw_values(cells: pd.DataFrame, steps: pd.DataFrame, cfg: dict) -> list[tuple[str, float, str]]:
@@ -155,7 +155,7 @@ def _raw_values(cells: pd.DataFrame, steps: pd.DataFrame, cfg: dict) -> list[tup
     stats, mission_ = cfg["statistics"], cfg["mission"]
     n, seed = stats["n_resamples"], stats["seed"]
     context = {"n_robots": mission_["n_robots"], "steps": mission_["n_robots"] * mission_["budget"]}
-    reported = experiment.read_yaml(ROOT / "paper" / "reported.yaml")
+    reported = files.read_yaml(ROOT / "paper" / "reported.yaml")
     out = [(f"comms.csv {method} {column}", x, "table_one")
            for method, row in analysis.table_one(cells).iterrows() for column, x in row.items()]
     for r in inference.table_one_ci(cells, n, seed).itertuples():

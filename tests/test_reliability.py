@@ -64,8 +64,8 @@ def _fail_on_dump(*args, **kwargs):
 @pytest.mark.parametrize(
     ("writer", "patch", "name"),
     [
-        (lambda p: experiment.write_json({"a": 1}, p), "json.dumps", "x.json"),
-        (lambda p: experiment.write_yaml({"a": 1}, p), "yaml.safe_dump", "x.yaml"),
+        (lambda p: files.write_json({"a": 1}, p), "json.dumps", "x.json"),
+        (lambda p: files.write_yaml({"a": 1}, p), "yaml.safe_dump", "x.yaml"),
         (lambda p: analysis.write_rounded_json({"a": 1.0}, p), "json.dumps", "x.json"),
     ],
 )
@@ -124,7 +124,7 @@ def test_pipeline_yaml_files_are_read_safely(tmp_path):
     path = tmp_path / "gp.yaml"
     path.write_text("length_scale_m: !!python/object/apply:os.getcwd []\n")
     with pytest.raises(Exception, match="could not determine a constructor"):
-        experiment.read_yaml(path)
+        files.read_yaml(path)
 
 
 @pytest.mark.parametrize("where", [".", "..", "{cwd}", "{cwd}/..", "/"])

@@ -1,20 +1,25 @@
-"""Atomic file writes: every stage writes to a temporary name and renames it into place.
+"""Atomic file writes, and the JSON and YAML the stages exchange.
 
-A job killed mid-write (SIGTERM, SIGKILL, a full disk) therefore leaves either the old
-file or no file under the final name, never a truncated one. The temporary name is
-``.<name>.tmp-<pid><suffix>`` in the same directory (``os.replace`` is atomic only within
-one file system) and keeps the final suffix, so writers that pick a format by suffix
-(matplotlib, numpy, rasterio) write the right one. A temporary file a killed job left
-behind is removed by the next write of the same file (one job writes a given output at a
-time).
+Every stage writes to a temporary name and renames it into place: a job killed mid-write
+(SIGTERM, SIGKILL, a full disk) therefore leaves either the old file or no file under
+the final name, never a truncated one. The temporary name is
+``.<name>.tmp-<pid><suffix>`` in the same directory (``os.replace`` is atomic only
+within one file system) and keeps the final suffix, so writers that pick a format by
+suffix (matplotlib, numpy, rasterio) write the right one. A temporary file a killed job
+left behind is removed by the next write of the same file (one job writes a given output
+at a time).
 """
 
 from __future__ import annotations
 
 import glob
+import json
 import os
 from contextlib import contextmanager
 from pathlib import Path
+
+import numpy as np
+import yaml
 
 
 @contextmanager
@@ -40,3 +45,32 @@ def write_text(path, text: str) -> None:
     with atomic_path(path) as tmp:
         with open(tmp, "w", encoding="utf-8", newline="") as fh:
             fh.write(text)
+
+
+def _plain(obj):
+    """JSON/YAML-ready copy: numpy scalars and arrays become Python numbers and lists."""
+    if isinstance(obj, dict):
+        return {str(k): _plain(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple, np.ndarray)):
+        return [_plain(v) for v in obj]
+    if isinstance(obj, np.generic):
+        return obj.item()
+    return obj
+
+
+def write_json(obj, path) -> None:
+    """Sorted-key, indented JSON (floats in shortest round-trip form)."""
+    write_text(path, json.dumps(_plain(obj), indent=1, sort_keys=True, allow_nan=True) + "\n")
+
+
+def read_json(path) -> dict:
+    return json.loads(Path(path).read_text())
+
+
+def write_yaml(obj, path) -> None:
+    """Sorted-key YAML."""
+    write_text(path, yaml.safe_dump(_plain(obj), sort_keys=True))
+
+
+def read_yaml(path) -> dict:
+    return yaml.safe_load(Path(path).read_text())

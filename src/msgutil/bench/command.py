@@ -37,7 +37,7 @@ from pathlib import Path
 from threadpoolctl import threadpool_limits
 
 from msgutil.config import DEFAULT_CONFIG, OUTPUT_FILES
-from msgutil.experiment.cells import write_json
+from msgutil.files import write_json
 from msgutil.bench.setup import DEFAULT_OUT, FULL, QUANTILE_SET, SEED, TARGETS, TINY, load_setup
 from msgutil.bench.speed import bench_fast, bench_reference
 from msgutil.bench.stages import bench_stages

@@ -8,16 +8,13 @@ log per cell (``msgutil.experiment.collect.collect`` gathers them into tables).
 from __future__ import annotations
 
 import csv
-import json
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
-import yaml
 
 from msgutil.data.field import Field
 from msgutil.experiment import sharing
-from msgutil.files import atomic_path, write_text
+from msgutil.files import atomic_path, read_yaml, write_json
 from msgutil.sim.gp import Hyper, NumericalError
 from msgutil.sim.mission import MissionResult, MissionSpec, run_mission
 from msgutil.sim.controls import random_name
@@ -170,32 +167,3 @@ def _csv_value(value):
     if isinstance(value, (float, np.floating)):
         return repr(float(value))
     return value.item() if isinstance(value, np.generic) else value
-
-
-def _plain(obj):
-    """JSON/YAML-ready copy: numpy scalars and arrays become Python numbers and lists."""
-    if isinstance(obj, dict):
-        return {str(k): _plain(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple, np.ndarray)):
-        return [_plain(v) for v in obj]
-    if isinstance(obj, np.generic):
-        return obj.item()
-    return obj
-
-
-def write_json(obj, path) -> None:
-    """Sorted-key, indented JSON (floats in shortest round-trip form)."""
-    write_text(path, json.dumps(_plain(obj), indent=1, sort_keys=True, allow_nan=True) + "\n")
-
-
-def read_json(path) -> dict:
-    return json.loads(Path(path).read_text())
-
-
-def write_yaml(obj, path) -> None:
-    """Sorted-key YAML."""
-    write_text(path, yaml.safe_dump(_plain(obj), sort_keys=True))
-
-
-def read_yaml(path) -> dict:
-    return yaml.safe_load(Path(path).read_text())

@@ -10,7 +10,8 @@ import math
 
 import pandas as pd
 
-from msgutil.experiment.cells import CELL_KEYS, read_json
+from msgutil.experiment.cells import CELL_KEYS
+from msgutil.files import read_json
 from msgutil.sim.mission import check_counts
 
 

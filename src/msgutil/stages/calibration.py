@@ -16,7 +16,7 @@ import math
 from msgutil import numerics
 from msgutil.data.field import Field
 from msgutil.experiment import calibration, cells as experiment
-from msgutil.files import atomic_path
+from msgutil.files import atomic_path, read_yaml, write_yaml
 from msgutil.sim.gp import Hyper
 from msgutil.sim.mission import MissionSpec
 from msgutil.sim.utility import THRESHOLD_NAMES
@@ -36,7 +36,7 @@ def fit_gp(config: dict, field_npz, out_yaml, choice_yaml=None) -> None:
     fld = Field.load(field_npz)
     noise_sd, gp = config["sensor"]["noise_sd"], dict(config["gp"])
     if choice_yaml:
-        gp["fixed"] = gp["fixed"] | experiment.read_yaml(choice_yaml)["gp_fixed"]
+        gp["fixed"] = gp["fixed"] | read_yaml(choice_yaml)["gp_fixed"]
     hyper = experiment.hyper_from_config(config)
     record = {"source": gp["source"]}
     if gp["source"] == "fit":
@@ -49,7 +49,7 @@ def fit_gp(config: dict, field_npz, out_yaml, choice_yaml=None) -> None:
         record |= {"log_marginal_likelihood": lml, "pilot_points": int(len(y)), "calibration_seeds": list(seeds)}
         record |= {"fixed": dict(gp["fixed"]), "free_fit": vars(free)} if gp["fixed"] else {}
     raw = vars(hyper)
-    experiment.write_yaml(record | numerics.snap_all(raw) | {"raw": raw}, out_yaml)
+    write_yaml(record | numerics.snap_all(raw) | {"raw": raw}, out_yaml)
 
 
 def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None:
@@ -101,7 +101,7 @@ def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None
             fld, hyper, spec, calibrated, sets, seeds, th["percentile"], th["statistic"]
         )
         chosen = chosen | own
-    experiment.write_yaml(record | _snapped(chosen), out_yaml)
+    write_yaml(record | _snapped(chosen), out_yaml)
     write_utilities(observed, out_utilities)
 
 
@@ -143,4 +143,4 @@ def frontier_thresholds(utilities_csv, percentile: float, out_yaml) -> None:
     if percentile == 0:
         chosen = dict.fromkeys(chosen, 0.0)
     controls = sorted(set(chosen) - set(THRESHOLD_NAMES))
-    experiment.write_yaml({"source": "frontier", "percentile": percentile, "controls": controls} | _snapped(chosen), out_yaml)
+    write_yaml({"source": "frontier", "percentile": percentile, "controls": controls} | _snapped(chosen), out_yaml)

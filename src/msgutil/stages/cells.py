@@ -10,8 +10,8 @@ import numpy as np
 import pandas as pd
 
 from msgutil.config import TEAM_METHODS
-from msgutil.experiment import cells as experiment, collect as cell_files
-from msgutil.files import atomic_path
+from msgutil.experiment import collect as cell_files
+from msgutil.files import atomic_path, read_yaml, write_yaml
 from msgutil.numerics import commit
 from msgutil.stats import analysis
 
@@ -34,7 +34,7 @@ def match_environment(grid: dict, cells_parquets, target: float, out_yaml) -> No
         rows[name] = {"scene": scene_overrides, "always_successful_mean": mean, "distance": commit(abs(mean - target), "count")}
     chosen = min(rows, key=lambda name: rows[name]["distance"])
     record = {"target_successful": target, "candidates": rows, "chosen": chosen, "scene": rows[chosen]["scene"]}
-    experiment.write_yaml(record, out_yaml)
+    write_yaml(record, out_yaml)
 
 
 def match_team(grid: dict, cells_parquets, gp_yamls, team: dict, out_yaml) -> None:
@@ -60,7 +60,7 @@ def match_team(grid: dict, cells_parquets, gp_yamls, team: dict, out_yaml) -> No
         )
         gaps = np.array([v / t - 1 for v, t in zip(values, targets)])
         distance = np.abs(gaps).sum() if team["distance"] == "relative_l1" else np.sqrt((gaps**2).sum())
-        hyper = experiment.read_yaml(gp_path)
+        hyper = read_yaml(gp_path)
         rows[name] = {
             **overrides,
             "always_successful_mean": values[0],
@@ -77,4 +77,4 @@ def match_team(grid: dict, cells_parquets, gp_yamls, team: dict, out_yaml) -> No
         "scene": rows[chosen]["scene"],
         "gp_fixed": rows[chosen]["gp"]["fixed"],
     }
-    experiment.write_yaml(record, out_yaml)
+    write_yaml(record, out_yaml)

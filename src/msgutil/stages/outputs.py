@@ -30,7 +30,7 @@ from msgutil.experiment import cells as experiment
 from msgutil.reports import environments as environments_report, plots, replication as report, study as study_report
 from msgutil.config import MATCHED, TEAM_MATCHED
 from msgutil.data.field import Field
-from msgutil.files import atomic_path, write_text
+from msgutil.files import atomic_path, read_json, read_yaml, write_text
 from msgutil.stages.calibration import read_utilities
 from msgutil.sim.utility import THRESHOLD_NAMES
 
@@ -39,7 +39,7 @@ def example_paths(json_paths) -> dict:
     """{method: list over robots of (B+1, 2) int arrays of cells} from cell summaries."""
     out = {}
     for path in json_paths:
-        summary = experiment.read_json(path)
+        summary = read_json(path)
         out[summary["method"]] = [np.asarray(p, dtype=int) for p in summary["paths"]]
     return out
 
@@ -85,7 +85,7 @@ def point_statistics(config: dict, point: str, cells_parquet, steps_parquet, rep
     mission, statistics = config["mission"], config["statistics"]
     n_resamples, seed = statistics["n_resamples"], statistics["seed"]
     context = {"n_robots": mission["n_robots"], "steps": mission["n_robots"] * mission["budget"]}
-    reported = experiment.read_yaml(reported_yaml)
+    reported = read_yaml(reported_yaml)
     matched = TEAM_MATCHED_CLAIMS if point == TEAM_MATCHED else ()
     _write_csv(claims.point_claims(point, cells, steps, reported, n_resamples, seed, context, matched), out_claims_csv)
     table_ci = inference.table_one_ci(cells, n_resamples, seed)
@@ -109,9 +109,9 @@ def study(points: list[str], claims_csvs, table_ci_csvs, reported_yaml, match_ya
     """
     frame = pd.concat([pd.read_csv(p, keep_default_na=False, na_values=[""]) for p in claims_csvs], ignore_index=True)
     tables = {point: pd.read_csv(p) for point, p in zip(points, table_ci_csvs)}
-    matched = [matched_summary(experiment.read_yaml(match_yaml))] if match_yaml else []
-    matched += [team_matched_summary(experiment.read_yaml(team_yaml))] if team_yaml else []
-    reported = experiment.read_yaml(reported_yaml)
+    matched = [matched_summary(read_yaml(match_yaml))] if match_yaml else []
+    matched += [team_matched_summary(read_yaml(team_yaml))] if team_yaml else []
+    reported = read_yaml(reported_yaml)
     _write_csv(frame, out_claims_csv)
     write_text(out_md, study_report.study_markdown(frame, tables, matched, reported, readings))
     plots.claims_map(frame, claims_map_stem)
@@ -129,7 +129,7 @@ def figure(name: str, inputs, stem, example: dict | None = None) -> None:
         title = f"Example paths, {example['quantile_set']} quantiles, seed {example['seed']}"
         plots.example_paths(Field.load(inputs.field), example_paths(inputs.example), stem, title)
     elif name == "handshake":
-        plots.handshake(_paper(inputs.cells), experiment.read_json(inputs.stats), stem)
+        plots.handshake(_paper(inputs.cells), read_json(inputs.stats), stem)
     elif name == "thresholds":
         thresholds = experiment.read_thresholds(inputs.thresholds)
         paper = {name: v for name, v in read_utilities(inputs.utilities).items() if name in THRESHOLD_NAMES}
@@ -143,8 +143,8 @@ def figure(name: str, inputs, stem, example: dict | None = None) -> None:
 def replication_report(config: dict, inputs, raster, out_md) -> None:
     """results/replication.md: the paper's numbers beside the regenerated ones."""
     cells = _paper(inputs.cells)
-    hyper = experiment.read_yaml(inputs.gp)
-    thresholds = experiment.read_yaml(inputs.thresholds)
+    hyper = read_yaml(inputs.gp)
+    thresholds = read_yaml(inputs.thresholds)
     mission = config["mission"]
     context = {
         "field_source": str(raster),
@@ -156,8 +156,8 @@ def replication_report(config: dict, inputs, raster, out_md) -> None:
         "thresholds": {name: thresholds[name] for name in THRESHOLD_NAMES},
         "thresholds_source": thresholds["source"],
     }
-    reported = experiment.read_yaml(inputs.reported)
-    stats_ = experiment.read_json(inputs.stats)
+    reported = read_yaml(inputs.reported)
+    stats_ = read_json(inputs.stats)
     table_ci = pd.read_csv(inputs.table_ci)
     write_text(out_md, report.build_report(reported, analysis.table_one(cells), stats_, context, table_ci))
 
@@ -233,4 +233,4 @@ def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs:
         }
         for (point, title), table_ci, claims_csv in zip(names.items(), tables_ci, claims_csvs, strict=True)
     }
-    write_text(out_md, environments_report.environments_markdown(envs, experiment.read_yaml(reported_yaml), max_load))
+    write_text(out_md, environments_report.environments_markdown(envs, read_yaml(reported_yaml), max_load))
