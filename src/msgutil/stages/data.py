@@ -9,10 +9,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import yaml
-
 from msgutil.data import provenance
 from msgutil.data.water import masked_field
+from msgutil.files import read_yaml
 
 
 def scene(config: dict, out_tif, choice_yaml=None) -> None:
@@ -20,7 +19,7 @@ def scene(config: dict, out_tif, choice_yaml=None) -> None:
     its chosen scene settings replace the configured ones."""
     from msgutil.data.scene import make_scene  # noqa: PLC0415 - scipy.ndimage: the field job never needs it
 
-    s = config["scene"] | (yaml.safe_load(Path(choice_yaml).read_text())["scene"] if choice_yaml else {})
+    s = config["scene"] | (read_yaml(choice_yaml)["scene"] if choice_yaml else {})
     Path(out_tif).parent.mkdir(parents=True, exist_ok=True)
     make_scene(
         out_tif,
