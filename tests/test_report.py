@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 import msgutil
-from msgutil.stats import analysis
+from msgutil.stats import analysis, claims
 from msgutil.reports import replication as report
 
 REPORTED = Path(__file__).resolve().parents[1] / "paper" / "reported.yaml"
@@ -92,7 +92,7 @@ def test_undefined_wilcoxon_is_not_evaluable_and_printed_as_na(reported):
     stats["wilcox"] = {"T": 0.0, "r_plus": 0.0, "r_minus": 0.0, "p": None}
     stats["median_difference"], stats["median_nonzero_difference"] = 0.0, None
     table = report.reported_table(reported)
-    assert _verdicts(reported, table, stats)["handshake"] == report.NOT_EVALUABLE
+    assert _verdicts(reported, table, stats)["handshake"] == claims.NOT_EVALUABLE
     text = report.build_report(reported, table, stats, {})
     assert "| wilcox | 0 | 0 | 0 | n/a |" in text
     assert "0 over all pairs, n/a over non-zero pairs (no difference)" in text

@@ -11,8 +11,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import pytest
-
 from msgutil import config
 from msgutil.experiment import cells as experiment, sharing
 from msgutil.sim import planner

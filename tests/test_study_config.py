@@ -61,7 +61,7 @@ def test_a_bad_point_value_names_the_point_and_the_key():
 @pytest.mark.parametrize("key", ["output", "study"])
 def test_a_point_may_not_set_output_or_study(key):
     cfg = base(points={"p": {key: {"dir": "elsewhere"}}})
-    with pytest.raises(ConfigError, match=rf"study.points.p: output and study are set by the study"):
+    with pytest.raises(ConfigError, match=r"study.points.p: output and study are set by the study"):
         study_points(cfg)
 
 

@@ -7,7 +7,6 @@ import statistics
 
 import numpy as np
 
-from msgutil.sim import mission
 from msgutil.sim.mission import launch_cells
 from msgutil.bench.setup import Mode, SCALING_MAX_REPEATS, SCALING_METHODS, SCALING_ROW_BUDGET_S, SEED, Setup, _with_mission, run_fast
 

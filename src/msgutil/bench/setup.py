@@ -10,7 +10,6 @@ from pathlib import Path
 from msgutil import config as config_mod
 from msgutil.config import DEFAULT_CONFIG, output_path
 from msgutil.experiment import cells as experiment
-from msgutil.sim import mission
 from msgutil.data.field import Field
 from msgutil.data.field import synthetic
 from msgutil.sim.mission import MissionSpec

@@ -18,7 +18,6 @@ from msgutil import __version__
 from msgutil.stats.analysis import format_number, table_markdown
 from msgutil.stats.inference import ENTRY_LABELS, format_ci
 from msgutil.stats.claims import GENERAL_RULE, RULES, evaluate_claims, reported_table
-from msgutil.stats.claims import NOT_EVALUABLE  # noqa: F401 - the verdict the report prints for a missing input
 
 def _context_value(value) -> str:
     if isinstance(value, float):
