@@ -8,11 +8,11 @@ import pandas as pd
 import pytest
 
 from conftest import SIM_HYPER, corner_invalid, make_field
-from msgutil.config import ConfigError, frontier_roots, study_points, validate
+from msgutil.config import BUILTIN_METHODS, ConfigError, frontier_roots, study_points, validate
 from msgutil.experiment.cells import calibrated_controls, cells, control_methods
-from msgutil.sim.controls import family, random_name, random_probability
+from msgutil.sim.controls import CONTROL_NAMES, family, random_name, random_probability
 from msgutil.sim.mission import MissionSpec, run_mission
-from msgutil.sim.utility import get_utility, threshold_for
+from msgutil.sim.utility import UTILITIES, get_utility, threshold_for
 from msgutil.stats import controls
 
 Q = (0.5, 0.9, 0.99)
@@ -117,6 +117,15 @@ def test_validation_names_the_control_keys():
     with pytest.raises(ConfigError, match=r"frontier\.random_probabilities\[0\]"):
         validate({"frontier": {"random_probabilities": [-0.1]}})
 
+
+
+def test_the_names_config_reserves_are_the_simulators_methods():
+    """msgutil.config (the base layer, which may not import the simulator) keeps its own
+    list of built-in names: it must be exactly the paper's utilities and the controls."""
+    assert sorted(BUILTIN_METHODS) == sorted(set(UTILITIES) | set(CONTROL_NAMES))
+    for name in BUILTIN_METHODS:
+        with pytest.raises(ConfigError, match=rf"experiment\.custom_methods\.{name}: the name is taken"):
+            validate({"experiment": {"custom_methods": {name: "math:sqrt"}}})
 
 def curve(method, loads, errors, half_width):
     return pd.DataFrame({

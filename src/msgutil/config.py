@@ -196,6 +196,7 @@ def import_object(spec: str):
     return obj
 
 
+# The simulator's paper utilities and controls (this layer may not import it; test_controls checks)
 BUILTIN_METHODS = ("action", "always", "distance", "ego_reward", "never", "random", "reward")
 
 
