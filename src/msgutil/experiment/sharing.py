@@ -33,11 +33,11 @@ from msgutil.sim.mission import MissionResult, pooled_mean, quantile_errors
 from msgutil.sim.utility import get_utility
 
 
-def share_key(cell, custom_methods: dict | None = None, threshold: float | None = None) -> tuple:
+def share_key(cell, method, threshold: float | None = None) -> tuple:
     """The key of the trajectory ``cell`` (an ``experiment.cells.Cell``) shares with every cell
     of equal key: its method and seed, plus what the method reads (handshake, quantile set)
-    and the threshold T it is run with (None: not yet known, as when batches are made)."""
-    method = get_utility(cell.method, custom_methods)
+    and the threshold T it is run with (None: not yet known, as when batches are made).
+    ``method``: the cell's utility, ``get_utility(cell.method, custom_methods)``."""
     handshake = cell.handshake if reads_beliefs(method) else None
     quantile_set = cell.quantile_set if reads_quantiles(method) or planner.PLAN_READS_QUANTILES else None
     return cell.method, cell.seed, handshake, quantile_set, threshold
@@ -45,10 +45,14 @@ def share_key(cell, custom_methods: dict | None = None, threshold: float | None 
 
 def groups(cells: Iterable, custom_methods: dict | None = None, threshold_of: Callable | None = None) -> list[list]:
     """``cells`` grouped by ``share_key`` (groups in the order of their first cell, members in
-    the given order); ``threshold_of(cell)`` gives each cell's T when it is known."""
+    the given order); ``threshold_of(cell)`` gives each cell's T when it is known. Each method
+    is looked up (a user's: imported and instantiated) once."""
     out: dict[tuple, list] = {}
+    methods: dict = {}
     for cell in cells:
-        key = share_key(cell, custom_methods, threshold_of(cell) if threshold_of else None)
+        if cell.method not in methods:
+            methods[cell.method] = get_utility(cell.method, custom_methods)
+        key = share_key(cell, methods[cell.method], threshold_of(cell) if threshold_of else None)
         out.setdefault(key, []).append(cell)
     return list(out.values())
 
