@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import _thread
+import contextlib
 import signal
 import threading
 
@@ -18,12 +19,15 @@ def handle_sigterm_off_main_thread(scheduler) -> None:
     ``exit_gracefully`` above ``run_selector`` and the CBC solve). This handler calls
     ``scheduler.exit_gracefully`` in a new thread, which waits for the lock until the main
     thread releases it. ``_thread.start_new_thread`` takes no lock the interrupted main
-    thread could hold (``threading.Thread.start`` does)."""
+    thread could hold (``threading.Thread.start`` does). Off the main thread, where no
+    handler can be installed (Snakemake's is not either), it does nothing."""
+    stop = scheduler.exit_gracefully
 
     def handler(signum, frame):
-        _thread.start_new_thread(scheduler.exit_gracefully, ())
+        _thread.start_new_thread(stop, ())
 
-    signal.signal(signal.SIGTERM, handler)
+    with contextlib.suppress(ValueError):  # not the main thread, as in JobScheduler.__init__
+        signal.signal(signal.SIGTERM, handler)
 
 
 def cancel_scheduler_timers() -> None:
