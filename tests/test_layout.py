@@ -13,7 +13,6 @@ import importlib
 import os
 import shutil
 import subprocess
-import textwrap
 from pathlib import Path
 
 import pytest
@@ -130,6 +129,12 @@ def test_top_level_snakefile_plans_the_default_with_the_workflow_profile(tmp_pat
 
 
 MODULE_SNAKEFILE = """\
+from msgutil.scheduler_hooks import (
+    cancel_scheduler_timers,
+    handle_sigterm_off_main_thread,
+)
+
+
 configfile: "config/config.yaml"
 
 
@@ -141,6 +146,19 @@ module msgutil_workflow:
 
 
 use rule * from msgutil_workflow
+
+
+# Snakemake runs only the main Snakefile's hooks: the workflow's, repeated
+onstart:
+    handle_sigterm_off_main_thread(workflow.scheduler)
+
+
+onsuccess:
+    cancel_scheduler_timers()
+
+
+onerror:
+    cancel_scheduler_timers()
 """
 
 
@@ -164,5 +182,5 @@ def test_workflow_deploys_as_a_module(tmp_path):
 
 def test_readme_shows_the_module_snippet():
     text = (ROOT / "README.md").read_text()
-    assert textwrap.dedent(MODULE_SNAKEFILE.split("module")[1]).strip().splitlines()[0] in text
-    assert "use rule * from msgutil_workflow" in text
+    shown = MODULE_SNAKEFILE.replace("{snakefile}", "/path/to/msgutil/workflow/Snakefile")
+    assert f"```python\n{shown}```" in text
