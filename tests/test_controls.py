@@ -10,7 +10,7 @@ import pytest
 from conftest import SIM_HYPER, corner_invalid, make_field
 from msgutil.config import BUILTIN_METHODS, ConfigError, frontier_roots, study_points, validate
 from msgutil.experiment.cells import calibrated_controls, cells, control_methods
-from msgutil.sim.controls import CONTROL_NAMES, family, random_name, random_probability
+from msgutil.sim.controls import CONTROL_NAMES, CONTROLS, family, random_name, random_probability
 from msgutil.sim.mission import MissionSpec, run_mission
 from msgutil.sim.utility import UTILITIES, get_utility, threshold_for
 from msgutil.stats import controls
@@ -118,14 +118,16 @@ def test_validation_names_the_control_keys():
         validate({"frontier": {"random_probabilities": [-0.1]}})
 
 
-
 def test_the_names_config_reserves_are_the_simulators_methods():
     """msgutil.config (the base layer, which may not import the simulator) keeps its own
-    list of built-in names: it must be exactly the paper's utilities and the controls."""
+    list of built-in names: it must be exactly the paper's utilities and the controls, and
+    a random control's name is refused too."""
+    assert set(CONTROLS) <= set(CONTROL_NAMES)
     assert sorted(BUILTIN_METHODS) == sorted(set(UTILITIES) | set(CONTROL_NAMES))
-    for name in BUILTIN_METHODS:
+    for name in [*BUILTIN_METHODS, random_name(0.3)]:
         with pytest.raises(ConfigError, match=rf"experiment\.custom_methods\.{name}: the name is taken"):
             validate({"experiment": {"custom_methods": {name: "math:sqrt"}}})
+
 
 def curve(method, loads, errors, half_width):
     return pd.DataFrame({
