@@ -4,7 +4,6 @@ jobs) and ``pipeline`` (its stages in-process)."""
 from __future__ import annotations
 
 import copy
-import json
 import shutil
 import subprocess
 import sys
@@ -14,6 +13,7 @@ from pathlib import Path
 
 from msgutil import config as config_mod
 from msgutil.config import OUTPUT_FILES, output_path
+from msgutil.files import read_json
 from msgutil.experiment import cells as experiment
 from msgutil.bench.setup import DAG_LINKS
 
@@ -74,7 +74,7 @@ def _job_times(tmp: Path, jobs: list[dict], exe: str, timeout: float) -> tuple[l
     for j in jobs:
         record = runtime_path(tmp / j["log"]) if j["log"] else None
         if record is not None and record.exists():
-            data = json.loads(record.read_text())
+            data = read_json(record)
             run_s.append(data["run_s"])
             start[j["log"]] = data["start_epoch_s"]
         elif j["rule"] == "rulegraph_dot":
