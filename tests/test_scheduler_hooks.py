@@ -81,9 +81,9 @@ HOLDING_SNAKEFILE = textwrap.dedent(
 )
 
 
-def sigterm_while_locked(handler: str) -> subprocess.CompletedProcess:
+def sigterm_while_locked(handler: str, timeout_s: float = 30) -> subprocess.CompletedProcess:
     return subprocess.run(
-        [sys.executable, "-c", SIGTERM_WHILE_LOCKED, handler], capture_output=True, text=True, timeout=30
+        [sys.executable, "-c", SIGTERM_WHILE_LOCKED, handler], capture_output=True, text=True, timeout=timeout_s
     )
 
 
@@ -98,8 +98,9 @@ def test_snakemakes_own_handler_deadlocks_there():
     """The control: the situation above is the defect, so the test above can fail. If this
     starts failing, Snakemake's handler no longer deadlocks and the hook may go."""
     with pytest.raises(subprocess.TimeoutExpired) as timeout:
-        subprocess.run([sys.executable, "-c", SIGTERM_WHILE_LOCKED, "snakemake"], capture_output=True, timeout=5)
-    assert timeout.value.stdout == b"signalling\n"  # signalled, then stuck in the handler
+        sigterm_while_locked("snakemake", timeout_s=5)
+    # signalled, then stuck in the handler (a timeout's output is bytes, whatever text=)
+    assert timeout.value.stdout == b"signalling\n"
 
 
 def test_installing_off_the_main_thread_does_nothing():
