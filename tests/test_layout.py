@@ -182,5 +182,5 @@ def test_workflow_deploys_as_a_module(tmp_path):
 
 def test_readme_shows_the_module_snippet():
     text = (ROOT / "README.md").read_text()
-    shown = MODULE_SNAKEFILE.replace("{snakefile}", "/path/to/msgutil/workflow/Snakefile")
+    shown = MODULE_SNAKEFILE.format(snakefile="/path/to/msgutil/workflow/Snakefile")
     assert f"```python\n{shown}```" in text
