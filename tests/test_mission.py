@@ -336,3 +336,31 @@ def test_a_mission_in_cells_equals_the_mission_in_metres_rescaled(method):
     # in metres, r = 3 would sense nobody on 5 m cells: the unit matters
     c = run_mission(FIELD10, SIM_HYPER, MissionSpec(radius_m=3.0, eta=2.0), method, Q, 5, threshold=threshold)
     assert c.summary["successful"] != a.summary["successful"] or c.summary["paths"] != a.summary["paths"]
+
+
+def test_field_error_is_the_rmse_over_valid_points_only():
+    """Closed form: the field itself scores 0; a constant offset c on the valid points scores
+    |c| whatever the invalid points hold; one wrong valid point of n scores |e| / sqrt(n)."""
+    from msgutil.sim.mission import field_error
+
+    valid = FIELD10.valid_points()
+    assert field_error(FIELD10.values.copy(), FIELD10) == 0.0
+    shifted = np.where(valid, FIELD10.values + 0.125, 1e6)
+    assert field_error(shifted, FIELD10) == pytest.approx(0.125, rel=1e-12)
+    one = FIELD10.values.copy()
+    first = tuple(np.argwhere(valid)[0])
+    one[first] += 0.3
+    assert field_error(one, FIELD10) == pytest.approx(0.3 / math.sqrt(valid.sum()), rel=1e-12)
+
+
+def test_a_cells_field_rmse_is_its_pooled_mean_against_the_field():
+    """The summary's field_rmse is the field error of eq. 5's pooled mean over its own first-hand
+    data, the same pooled mean its quantile RMSE is read from."""
+    from msgutil.sim.mission import field_error, pooled_mean, quantile_errors
+
+    result = run_mission(FIELD10, SIM_HYPER, MissionSpec(), "action", Q, 3, threshold=thresholds("10")["reward"],
+                         keep_state=True)
+    pooled = pooled_mean(Lattice(FIELD10.x_m, FIELD10.y_m, SIM_HYPER), result.firsthand)
+    assert result.summary["field_rmse"] == field_error(pooled, FIELD10)
+    assert result.summary["rmse"] == quantile_errors(pooled, FIELD10, Q)[2]
+    assert 0 < result.summary["field_rmse"] < 1

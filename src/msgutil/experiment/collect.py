@@ -29,6 +29,7 @@ CELL_SCHEMA = {
     "attempted": int,
     "successful": int,
     "rmse": float,
+    "field_rmse": float,
     "n_robots": int,
     "budget": int,
 }
@@ -57,8 +58,9 @@ def read_cell(json_path, steps_path) -> tuple[dict, pd.DataFrame]:
     for key, kind in CELL_SCHEMA.items():
         if not _type_ok(summary.get(key), kind):
             raise CellFileError(f"{json_path}: key {key!r} is {summary.get(key)!r}, expected a {kind.__name__}")
-    if not (math.isfinite(summary["rmse"]) and summary["rmse"] >= 0):
-        raise CellFileError(f"{json_path}: rmse {summary['rmse']!r} is not a finite non-negative number")
+    for key in ("rmse", "field_rmse"):
+        if not (math.isfinite(summary[key]) and summary[key] >= 0):
+            raise CellFileError(f"{json_path}: {key} {summary[key]!r} is not a finite non-negative number")
     try:
         check_counts(summary, summary["method"])
     except RuntimeError as err:
@@ -90,6 +92,6 @@ def collect(json_paths, steps_paths) -> tuple[pd.DataFrame, pd.DataFrame]:
         raise ValueError(f"{len(json_paths)} cell summaries but {len(steps_paths)} step logs")
     cells = [read_cell(j, s) for j, s in zip(json_paths, steps_paths)]
     summaries = [summary for summary, _ in cells]
-    cells_df = pd.DataFrame({key: [s[key] for s in summaries] for key in [*CELL_KEYS, "threshold", "attempted", "successful", "rmse"]})
+    cells_df = pd.DataFrame({key: [s[key] for s in summaries] for key in [*CELL_KEYS, "threshold", "attempted", "successful", "rmse", "field_rmse"]})
     frames = [frame.assign(**{key: summary[key] for key in CELL_KEYS})[CELL_KEYS + list(frame.columns)] for summary, frame in cells]
     return cells_df, pd.concat(frames, ignore_index=True)

@@ -108,12 +108,14 @@ def launch_cells(cell_valid: np.ndarray, n_robots: int, spread_alpha: float, see
 
 def final_estimate(
     lattice: Lattice, measurements, field: Field, quantiles, gp_class=LatticeGP
-) -> tuple[np.ndarray, np.ndarray, float]:
+) -> tuple[np.ndarray, np.ndarray, float, float]:
     """eq. 5: quantiles of the GP pooling every (rows, cols, y) measurement over X#.
 
-    Returns (estimates (|Q|,), truth (|Q|,), RMSE).
+    Returns (estimates (|Q|,), truth (|Q|,), quantile RMSE, field RMSE): the paper's
+    error and the added field-error reading (``field_error``) of the same pooled mean.
     """
-    return quantile_errors(pooled_mean(lattice, measurements, gp_class), field, quantiles)
+    pooled = pooled_mean(lattice, measurements, gp_class)
+    return *quantile_errors(pooled, field, quantiles), field_error(pooled, field)
 
 
 def pooled_mean(lattice: Lattice, measurements, gp_class=LatticeGP) -> np.ndarray:
@@ -132,6 +134,16 @@ def quantile_errors(pooled: np.ndarray, field: Field, quantiles) -> tuple[np.nda
     if not np.isfinite(rmse):
         raise NumericalError(f"RMSE is {rmse} (estimates {estimates.tolist()}, truth {truth.tolist()})")
     return estimates, truth, rmse
+
+
+def field_error(pooled: np.ndarray, field: Field) -> float:
+    """RMSE of ``pooled`` (ny, nx) against the field over every valid point of X#: an added
+    reading of eq. 5's final estimate beside the paper's quantile RMSE (docs/interpretations.md)."""
+    valid = field.valid_points()
+    rmse = float(np.sqrt(np.mean((pooled[valid] - field.values[valid]) ** 2)))
+    if not np.isfinite(rmse):
+        raise NumericalError(f"field RMSE is {rmse}")
+    return rmse
 
 
 def check_counts(summary: dict, method: str) -> None:
@@ -256,7 +268,7 @@ def run_mission(
             )
             steps.append(row)
 
-        estimates, truth, rmse = final_estimate(lattice, firsthand, field, quantiles, gp_class)
+        estimates, truth, rmse, field_rmse = final_estimate(lattice, firsthand, field, quantiles, gp_class)
     except NumericalError as err:
         step = f"step {t} (robot {i})" if len(steps) < n * spec.budget else "final estimate"
         raise NumericalError(f"{where}, {step}: {err}") from None
@@ -269,6 +281,7 @@ def run_mission(
         "attempted": int(attempted),
         "successful": int(successful),
         "rmse": rmse,
+        "field_rmse": field_rmse,
         "estimates": estimates.tolist(),
         "truth": truth.tolist(),
         "paths": [[list(c) for c in r.path] for r in robots],
