@@ -17,7 +17,7 @@ import pandas as pd
 from msgutil import __version__
 from msgutil.stats.analysis import format_number, table_markdown
 from msgutil.stats.inference import ENTRY_LABELS, format_ci
-from msgutil.stats.claims import GENERAL_RULE, RULES, evaluate_claims, reported_table
+from msgutil.stats.direction_rules import GENERAL_RULE, RULES, evaluate_claims, reported_table
 
 def _context_value(value) -> str:
     if isinstance(value, float):
