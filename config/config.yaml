@@ -84,6 +84,11 @@ output:
 statistics:
   n_resamples: 2000   # seed-bootstrap resamples per CI (at least 2,000)
   seed: 0
+  margins:            # smallest effects of interest: a 95% CI strictly inside +-margin is "negligible"
+    rmse_pct: 1.84    #   pp of RMSE change: the paper's smallest reported RMSE effect (Action, -1.84%)
+    load_pct: 10.0    #   pp of load change: the smallest load difference the paper concludes from (52.5 vs 42.5)
+    count: 0.01       #   transmissions per step, per step (time trends): < 0.4 per step over 40 steps
+    rmse: 5.0e-4      #   field units (handshake's paired difference): 1% of the sensor noise sd
 
 compute:
   blas_threads: 1

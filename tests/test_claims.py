@@ -42,7 +42,8 @@ def paper_like(profile=PAPER_LIKE, seeds=range(8)):
             gain = 1 - 0.01 * (1 + seed % 3) if handshake and method in ("action", "reward") else 1.0
             cells.append({"method": method, "quantile_set": qset, "seed": seed, "handshake": handshake,
                           "threshold": 0.0, "attempted": attempted, "successful": s_factor * always_successful,
-                          "rmse": r_factor * always_rmse * gain})
+                          "rmse": r_factor * always_rmse * gain,
+                          "field_rmse": (1 + (r_factor - 1) / 2) * (0.05 + 0.002 * seed) * gain})
             for step in range(12):
                 sent = 3.0 if method == "always" else 0.0 if method == "never" else 3.0 * (step < 4 + seed % 3)
                 steps.append({"method": method, "quantile_set": qset, "seed": seed, "handshake": handshake,
@@ -96,7 +97,11 @@ def test_paper_like_data_support_every_claim(paper_claims, reported):
 def test_point_claims_invariants(paper_claims, reported):
     defined = paper_claims.dropna(subset=["estimate"])
     assert (defined["ci_low"] <= defined["estimate"]).all() and (defined["estimate"] <= defined["ci_high"]).all()
-    np.testing.assert_allclose(paper_claims["p_holm"], inference.holm(paper_claims["p"]), equal_nan=True)
+    field = paper_claims["reading"].fillna("").str.startswith("field")
+    assert field.any() and (~field).any()
+    for family in (~field, field):  # the paper's metric and the added field reading: Holm within each
+        np.testing.assert_allclose(paper_claims.loc[family, "p_holm"], inference.holm(paper_claims.loc[family, "p"]),
+                                   equal_nan=True)
     assert (paper_claims["p_holm"].dropna() >= paper_claims["p"].dropna()).all()
     cells, _ = paper_like()
     old = {c["id"]: c["verdict"] for c in report.evaluate_claims(
@@ -162,7 +167,7 @@ def test_study_markdown_states_where_each_claim_holds(two_points, reported):
     assert "- holds (reproduced) at: `paper_like`" in section
     assert "- fails (contradicted) at: `swapped`" in section
     conclusion = text.split("## Conclusion\n")[1]
-    assert "`reward_tradeoff_load` holds at `paper_like` and fails or is inconclusive at `swapped`" in conclusion
+    assert "`reward_tradeoff_load` is supported at `paper_like` and contradicted at `swapped`." in conclusion
     assert "Table I at `paper_like` beside the paper's" in text and "always_successful: 44.9" in text
     assert "| Action | Median decrease attempted (%) | 42.50 | 42.50 [42.50, 42.50] | yes |" in text
     by_reading = text.split("## Where each claim holds, by model reading and RMSE reading\n")[1]
@@ -183,7 +188,9 @@ def test_a_matched_claim_is_reported_as_such_and_left_out_of_the_counts(two_poin
 
 def test_point_and_study_stages_write_claims_csv_report_and_map(tmp_path):
     """The files a study writes: columns present, CI low <= estimate <= CI high, one verdict per (point, claim)."""
-    config = {"mission": {"n_robots": 4, "budget": 10}, "statistics": {"n_resamples": 300, "seed": 1}}
+    margins = {"rmse_pct": 1.84, "load_pct": 10.0, "count": 0.01, "rmse": 5e-4}
+    config = {"mission": {"n_robots": 4, "budget": 10},
+              "statistics": {"n_resamples": 300, "seed": 1, "margins": margins}}
     swapped = {**PAPER_LIKE, "reward": PAPER_LIKE["ego_reward"], "ego_reward": PAPER_LIKE["reward"]}
     points = {"matched": PAPER_LIKE, "swapped": swapped}
     for point, profile in points.items():

@@ -33,7 +33,8 @@ def test_defaults_are_complete_and_paper_values():
         "field", "scene", "sensor", "gp", "mission", "network", "thresholds", "experiment", "output", "compute",
         "statistics", "frontier", "study",
     }
-    assert cfg["statistics"] == {"n_resamples": 2000, "seed": 0}
+    assert cfg["statistics"] == {"n_resamples": 2000, "seed": 0,
+                                 "margins": {"rmse_pct": 1.84, "load_pct": 10.0, "count": 0.01, "rmse": 5e-4}}
     assert cfg["mission"]["n_robots"] == 4
     assert cfg["mission"]["budget"] == 10
     assert cfg["mission"]["spread_alpha"] == 0.2

@@ -155,6 +155,26 @@ def test_equal_load_comparison_interpolates_the_utility_at_the_controls_loads():
     assert controls.compare(apart, "reward", "distance")["n_loads"] == 0
 
 
+def test_equal_load_equivalence_needs_every_gap_strictly_within_the_margin():
+    """A gap is every difference both CIs allow at a common load; the curves are equivalent
+    when every gap lies strictly inside (-δ, δ), which takes precedence over CIs apart."""
+    utility = curve("reward", [10.0, 30.0], [0.5, 0.5], 0.25)
+    close = pd.concat([utility, curve("distance", [15.0, 25.0], [0.75, 0.25], 0.25)])  # gaps [-.25, .75], [-.75, .25]
+    assert controls.compare(close, "reward", "distance")["statement"] == controls.UNTOLD  # no margin
+    assert controls.compare(close, "reward", "distance", margin=0.875)["statement"] == controls.EQUIVALENT
+    at_margin = controls.compare(close, "reward", "distance", margin=0.75, n_seeds=30)
+    assert at_margin["statement"] == controls.UNTOLD and at_margin["largest_gap"] == 0.75  # a bound at δ is not within
+    # seeds: every half-width of the gaps is 0.5 around centres +-0.25: the gaps exclude 0 once they shrink
+    # below half (apart), and fit in +-0.75 once they shrink below 1 -> 30 / 1 + 1; the nearer route wins
+    assert at_margin["seeds_needed"] == 31
+    assert controls.compare(close, "reward", "distance", margin=0.5, n_seeds=30)["seeds_needed"] == 121
+    apart = pd.concat([curve("reward", [10.0, 30.0], [0.0, 0.0], 0.125), curve("distance", [20.0], [0.5], 0.125)])
+    assert controls.compare(apart, "reward", "distance", margin=0.5)["statement"] == controls.BELOW  # gap [.25, .75]
+    assert controls.compare(apart, "reward", "distance", margin=1.0)["statement"] == controls.EQUIVALENT
+    claim = controls.frontier_claims("p", controls.comparisons(apart, 1.0, 30)).iloc[0]
+    assert (claim["verdict"], claim["bearing"], claim["margin"]) == ("negligible", "contradicts", 1.0)
+
+
 def test_control_points_at_always_or_never_load_are_left_out():
     """At Always's load (every message sent) every method is Always, cell for cell: such a
     control point says nothing, so it is not a common load (nor is Never's)."""
@@ -163,7 +183,7 @@ def test_control_points_at_always_or_never_load_are_left_out():
     only_at_ends = pd.concat([endpoints, utility, curve("distance", [0.0, 40.0, 40.0], [50.0, 5.0, 5.0], 1.0)])
     row = controls.compare(only_at_ends, "reward", "distance")
     assert row["n_loads"] == 0 and math.isnan(row["difference"])
-    assert set(controls.frontier_claims("p", only_at_ends)["verdict"]) == {"not evaluable"}
+    assert set(controls.frontier_claims("p", controls.comparisons(only_at_ends))["verdict"]) == {"not evaluable"}
     inside = pd.concat([endpoints, utility, curve("distance", [20.0, 40.0], [15.0, 0.0], 1.0)])
     row = controls.compare(inside, "reward", "distance")
     assert row["n_loads"] == 1 and row["load_from"] == row["load_to"] == 20.0 and row["statement"] == controls.BELOW
@@ -174,13 +194,14 @@ def test_frontier_claims_one_per_utility_method_and_reading_with_no_paper_value(
                        curve("distance", [20.0], [15.0], 1.0), curve("random", [20.0], [5.0], 1.0)])
     table["rmse_mean_change_pct"] = table["rmse_change_pct"] + 10  # a second reading
     table["rmse_mean_change_ci_low"], table["rmse_mean_change_ci_high"] = table["rmse_change_ci_low"] + 10, table["rmse_change_ci_high"] + 10
-    claims = controls.frontier_claims("default", table)
+    found = controls.comparisons(table)
+    claims = controls.frontier_claims("default", found)
     assert sorted(claims["claim"]) == sorted([
         "beats_distance_equal_load_action", "beats_distance_equal_load_reward",
         "beats_distance_equal_load_action_mean", "beats_distance_equal_load_reward_mean"])
     assert sorted(set(claims["reading"])) == ["mean", "median"]
     assert set(claims["verdict"]) == {"direction holds"} and claims["paper_value"].isna().all()
-    text = controls.control_text(table, 120)
+    text = controls.control_text(found, 120)
     assert text.count("\n") == 2 * 2 * 2 and "Random" in text and "Distance-only" in text
     assert math.isnan(controls.compare(table, "reward", "nothing")["difference"])
 
@@ -220,6 +241,7 @@ def test_the_environments_summary_counts_each_statement_and_names_the_told_ones(
     table = pd.concat([endpoints, curve("reward", [10.0, 30.0], [20.0, 0.0], 1.0),
                        curve("action", [35.0, 40.0], [0.0, 0.0], 1.0),
                        curve("distance", [20.0, 40.0], [15.0, 0.0], 1.0)])
-    lines = control_summary({"Here": {"frontier": table}, "No frontier": {"frontier": None}})
+    lines = control_summary({"Here": {"frontier": table, "comparisons": controls.comparisons(table)},
+                             "No frontier": {"frontier": None}})
     assert lines == ["- Here: of 2 comparisons, 1 below, 1 without a common load; "
                      "Reward below Distance-only (median of paired RMSE changes vs Always)."]

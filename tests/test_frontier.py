@@ -17,7 +17,7 @@ def cells(method: str, seeds, attempted, rmse, handshake=False) -> pd.DataFrame:
     """One cell per (set, seed) with the given per-seed attempted counts and RMSEs."""
     rows = [
         {"method": method, "quantile_set": q, "seed": s, "handshake": handshake, "threshold": 0.0,
-         "attempted": a, "successful": a // 2, "rmse": r}
+         "attempted": a, "successful": a // 2, "rmse": r, "field_rmse": r**0.5}
         for q in SETS for s, a, r in zip(seeds, attempted, rmse)
     ]
     return pd.DataFrame(rows)

@@ -25,11 +25,12 @@ def make_cells(seeds, rng=None, hs_shift=None) -> pd.DataFrame:
         attempted = 0.0 if method == "never" else 120.0 if method == "always" else 60 + 5 * m + k + 8 * noise[0]
         successful = 0.0 if method == "never" else 40 + 3 * m - k + 6 * noise[1]
         rmse = 0.1 * (1 + 0.1 * m + 0.02 * k) + 0.01 * noise[2]
+        field_rmse = 0.05 * (1 + 0.03 * m - 0.01 * k) + 0.002 * noise[0]
         for handshake in (False, True):
             shift = hs_shift(method, seed) if (handshake and hs_shift) else 0.0
             rows.append({"method": method, "quantile_set": qset, "seed": seed, "handshake": handshake,
                          "threshold": 0.0, "attempted": attempted, "successful": successful,
-                         "rmse": rmse + shift})
+                         "rmse": rmse + shift, "field_rmse": field_rmse})
     return pd.DataFrame(rows)
 
 
@@ -60,10 +61,26 @@ def test_estimates_equal_table_one(random_cells):
     assert list(ci["method"].unique()) == list(table.index)
 
 
+def test_field_entries_are_the_changes_of_the_field_rmse(random_cells):
+    """The added field-error entries: the median of the paired % changes of field_rmse against
+    Always and the % change of its mean, computed directly; Table I's entries are untouched."""
+    ci = inference.table_one_ci(random_cells, 200, 0).set_index(["method", "entry"])
+    base = random_cells[~random_cells["handshake"]]
+    for method, name in (("action", "Action"), ("never", "Never")):
+        own = base[base["method"] == method].merge(base[base["method"] == "always"], on=["quantile_set", "seed"])
+        change = 100 * (own["field_rmse_x"] - own["field_rmse_y"]) / own["field_rmse_y"]
+        mean = 100 * (own["field_rmse_x"].mean() / own["field_rmse_y"].mean() - 1)
+        assert ci.loc[(name, "field_rmse_median_increase_pct"), "estimate"] == pytest.approx(change.median(), abs=5e-5)
+        assert ci.loc[(name, "field_rmse_mean_increase_pct"), "estimate"] == pytest.approx(mean, abs=5e-5)
+        quantile = 100 * (own["rmse_x"] - own["rmse_y"]) / own["rmse_y"]
+        assert ci.loc[(name, "rmse_median_increase_pct"), "estimate"] == pytest.approx(quantile.median(), abs=5e-5)
+
+
 def test_identical_seeds_give_zero_width_intervals():
     ci = inference.table_one_ci(make_cells(range(5)), 500, 1)
     defined = ci.dropna(subset=["estimate"])
-    assert len(defined) == 5 * 9 - 5  # Always's five changes (three medians, the mean RMSE, the share) are undefined
+    # Always's seven changes (three medians, the mean RMSE, the share, the two field-RMSE changes) are undefined
+    assert len(defined) == 5 * 11 - 7
     np.testing.assert_array_equal(defined["ci_low"], defined["estimate"])
     np.testing.assert_array_equal(defined["ci_high"], defined["estimate"])
     assert ci.loc[ci["method"] == "Always", ["ci_low", "ci_high"]].iloc[0].tolist() == [120.0, 120.0]
@@ -72,10 +89,15 @@ def test_identical_seeds_give_zero_width_intervals():
 def test_replicates_are_table_one_of_the_resampled_clusters(random_cells):
     boot = inference.seed_bootstrap(random_cells["seed"], 8, 5)
     reps = inference.table_one_replicates(random_cells, boot)
+    n = len(analysis.TABLE_COLUMNS)
     for b, draw in enumerate(boot.draws):
-        resampled = analysis.table_one(inference.resample_clusters(random_cells, boot.seeds, draw))
-        resampled = resampled.reindex(index=reps.estimate.index)
-        np.testing.assert_allclose(reps.replicates[b], resampled.to_numpy(), rtol=1e-12, equal_nan=True)
+        frame = inference.resample_clusters(random_cells, boot.seeds, draw)
+        resampled = analysis.table_one(frame).reindex(index=reps.estimate.index)
+        np.testing.assert_allclose(reps.replicates[b][:, :n], resampled.to_numpy(), rtol=1e-12, equal_nan=True)
+        # the field entries are Table I's two RMSE readings of the field RMSE
+        field = analysis.table_one(frame.assign(rmse=frame["field_rmse"])).reindex(index=reps.estimate.index)
+        np.testing.assert_allclose(reps.replicates[b][:, n:], field[["rmse_median_increase_pct",
+                                   "rmse_mean_increase_pct"]].to_numpy(), rtol=1e-12, equal_nan=True)
     assert any(len(set(d)) < len(d) for d in boot.draws)  # some seed drawn twice: duplicates exercised
 
 
@@ -197,4 +219,4 @@ def test_table_ci_markdown_renders_value_and_interval(random_cells):
     assert len(lines) == 2 + 5
     action = ci[(ci["method"] == "Action") & (ci["entry"] == "attempted_mean")].iloc[0]
     assert f"{action['estimate']:.2f} [{action['ci_low']:.2f}, {action['ci_high']:.2f}]" in lines[2]
-    assert lines[3].count("--") == 5  # Always's undefined changes
+    assert lines[3].count("--") == 7  # Always's undefined changes, the two field-RMSE changes among them

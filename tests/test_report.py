@@ -38,8 +38,8 @@ def _verdicts(reported, table, stats=None, context=None):
 def test_reported_yaml_holds_the_paper_numbers(reported):
     table = report.reported_table(reported)
     assert list(table.index) == ["Action", "Always", "Ego-reward", "Never", "Reward"]
-    assert table.loc["Action"].tolist()[:-1] == [66.6, 27.95, 42.5, 38.2, 23.85, 24.32, -1.84, -1.84]  # mean: the same number
-    assert np.isnan(table.loc["Action", "rmse_changed_share_pct"])  # not in the paper
+    assert table.loc["Action"].tolist()[:8] == [66.6, 27.95, 42.5, 38.2, 23.85, 24.32, -1.84, -1.84]  # mean: the same number
+    assert table.loc["Action", ["rmse_changed_share_pct", *analysis.FIELD_COLUMNS]].isna().all()  # not in the paper
     assert table.loc["Reward", "rmse_median_increase_pct"] == 16.03
     assert table.loc["Always", ["attempted_median_decrease_pct", "rmse_median_increase_pct"]].isna().all()
     assert reported["handshake_wilcoxon"]["T"] == 1143

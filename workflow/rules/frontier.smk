@@ -34,6 +34,7 @@ rule frontier_table:
         thresholds=lambda w: [f"{r}/thresholds.yaml" for r in frontier_of(w.root)],
     output:
         table="{root}/tables/frontier.csv",
+        comparisons="{root}/stats/frontier_comparisons.csv",
         claims="{root}/stats/frontier_claims.csv",
     log:
         "{root}/logs/frontier_table.log",
@@ -80,6 +81,14 @@ rule environments_report:
         claims=[f"{POINTS[p]['output']['dir']}/stats/claims.csv" for p in ENVIRONMENTS],
         frontier=[
             f"{root}/tables/frontier.csv" for root in ENVIRONMENT_FRONTIERS.values()
+        ],
+        comparisons=[
+            f"{root}/stats/frontier_comparisons.csv"
+            for root in ENVIRONMENT_FRONTIERS.values()
+        ],
+        frontier_claims=[
+            f"{root}/stats/frontier_claims.csv"
+            for root in ENVIRONMENT_FRONTIERS.values()
         ],
     output:
         report(

@@ -8,7 +8,12 @@ with job(snakemake.log[0], snakemake.threads):
         snakemake.params.names,
         snakemake.input.tables_ci,
         snakemake.input.claims,
-        dict(zip(snakemake.params.frontier_points, snakemake.input.frontier)),
+        dict(
+            zip(
+                snakemake.params.frontier_points,
+                zip(snakemake.input.frontier, snakemake.input.comparisons, snakemake.input.frontier_claims),
+            )
+        ),
         snakemake.input.reported,
         snakemake.params.max_load,
         snakemake.output[0],

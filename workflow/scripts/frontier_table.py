@@ -12,5 +12,6 @@ with job(snakemake.log[0], snakemake.threads):
         dict(zip(snakemake.params.percentiles, snakemake.input.thresholds)),
         snakemake.output.table,
         snakemake.params.point,
+        snakemake.output.comparisons,
         snakemake.output.claims,
     )

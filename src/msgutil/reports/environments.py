@@ -7,33 +7,58 @@ import math
 
 import pandas as pd
 
-from msgutil.stats import controls, frontier as fr
+from msgutil.stats import controls, frontier as fr, margins
 from msgutil.stats.analysis import DISPLAY_NAMES, format_number
 from msgutil.reports.replication import table_ci_section
 
 
 def _claims_table(rows: pd.DataFrame, interval: str = "95% CI") -> list[str]:
-    """One point's claims as a Markdown table: paper value, estimate [interval], verdict."""
-    lines = [f"| Claim | Paper | Estimate [{interval}] | p (Holm) | Verdict |", "|:---|---:|---:|---:|:---|"]
+    """One point's claims as a Markdown table: paper value, estimate [interval], verdict, what it
+    says of the claim, and the seeds that would decide an undecided one."""
+    lines = [f"| Claim | Paper | Estimate [{interval}] | p (Holm) | Verdict | Claim is | Seeds to decide |",
+             "|:---|---:|---:|---:|:---|:---|---:|"]
     for r in rows.itertuples(index=False):
         estimate = "n/a" if math.isnan(r.estimate) else f"{r.estimate:.4g} [{r.ci_low:.4g}, {r.ci_high:.4g}]"
+        seeds = "" if math.isnan(r.seeds_needed) else margins.reach_text(r.seeds_needed)
         lines.append(f"| {r.claim} | {format_number(r.paper_value, '.4g')} | {estimate} | "
-                     f"{format_number(r.p_holm, '.3g')} | **{r.verdict}** |")
+                     f"{format_number(r.p_holm, '.3g')} | **{r.verdict}** | {r.bearing} | {seeds} |")
     return lines
 
 
+def _interval(row, columns) -> str:
+    value, low, high = (getattr(row, c) for c in columns)
+    return f"{value:.3g} [{low:.3g}, {high:.3g}]"
+
+
 def _frontier_table(table: pd.DataFrame) -> list[str]:
-    """The frontier's rows as a Markdown table: load and error under both RMSE readings, each with its CI."""
+    """The frontier's rows as a Markdown table: load and error under every RMSE reading, each with its CI."""
     lines = ["| Method | Percentile | T | Attempted [95% CI] | Median RMSE change % [95% CI] "
-             "| Mean RMSE change % [95% CI] |", "|:---|---:|---:|---:|---:|---:|"]
+             "| Mean RMSE change % [95% CI] | Median field-RMSE change % [95% CI] "
+             "| Mean field-RMSE change % [95% CI] |", "|:---|---:|---:|---:|---:|---:|---:|---:|"]
     for r in table.itertuples(index=False):
         pct = "" if math.isnan(r.percentile) else f"{r.percentile:g}"
+        errors = " | ".join(_interval(r, fr.ERROR_COLUMNS[reading]) for reading in fr.ERROR_COLUMNS)
         lines.append(
             f"| {r.method} | {pct} | {format_number(r.threshold, '.3g')} | "
-            f"{r.attempted_mean:.1f} [{r.attempted_ci_low:.1f}, {r.attempted_ci_high:.1f}] | "
-            f"{r.rmse_change_pct:.3g} [{r.rmse_change_ci_low:.3g}, {r.rmse_change_ci_high:.3g}] | "
-            f"{r.rmse_mean_change_pct:.3g} [{r.rmse_mean_change_ci_low:.3g}, {r.rmse_mean_change_ci_high:.3g}] |"
+            f"{r.attempted_mean:.1f} [{r.attempted_ci_low:.1f}, {r.attempted_ci_high:.1f}] | {errors} |"
         )
+    return lines
+
+
+def _common_loads_table(found: pd.DataFrame) -> list[str]:
+    """Per (utility, control) pair: its common loads and the statement under each RMSE reading."""
+    errors = list(dict.fromkeys(found["error"]))
+    lines = ["| Utility | Control | Common loads | Load range | " + " | ".join(
+        controls.READINGS[e].removesuffix(" vs Always") for e in errors) + " |",
+        "|:---|:---|---:|:---|" + ":---|" * len(errors)]
+    for (method, control), rows in found.groupby(["method", "control"], sort=False):
+        by_error = rows.set_index("error")
+        first = by_error.loc[errors[0]]
+        span = "" if first["n_loads"] == 0 else f"{first['load_from']:.1f} to {first['load_to']:.1f}"
+        statements = [NO_COMMON_LOAD if by_error.loc[e, "n_loads"] == 0 else by_error.loc[e, "statement"]
+                      for e in errors]
+        lines.append(f"| {DISPLAY_NAMES.get(method, method)} | {DISPLAY_NAMES.get(control, control)} | "
+                     f"{int(first['n_loads'])} | {span} | " + " | ".join(statements) + " |")
     return lines
 
 
@@ -41,7 +66,10 @@ CONTROLS_INTRO = (
     "Distance-only (u = 1: send when teammates are believed near) and Random (send with probability p) "
     "are controls, not in the paper. Equal load: the utility method's error and CI are interpolated "
     "linearly in load at each control point inside the utility method's load range "
-    "(docs/interpretations.md, \"Controls\").\n"
+    "(docs/interpretations.md, \"Controls\"). At each such load the gap is every difference both "
+    "95% CIs allow; *equivalent* means every gap lies within the margin ±δ "
+    "(`statistics.margins.rmse_pct`), *below* / *not below* that the CIs are apart with the "
+    "utility's error lower / higher.\n"
 )
 
 
@@ -60,14 +88,14 @@ def control_summary(environments: dict) -> list[str]:
     for title, env in environments.items():
         if env["frontier"] is None:
             continue
-        found = controls.comparisons(env["frontier"])
+        found = env["comparisons"]
         statement = found["statement"].where(found["n_loads"] > 0, NO_COMMON_LOAD)
         counts = statement.value_counts()
-        said = ", ".join(f"{counts[s]} {s}" for s in (controls.BELOW, controls.NOT_BELOW, controls.MIXED,
-                                                     controls.UNTOLD, NO_COMMON_LOAD) if s in counts)
+        said = ", ".join(f"{counts[s]} {s}" for s in (controls.BELOW, controls.NOT_BELOW, controls.EQUIVALENT,
+                                                     controls.MIXED, controls.UNTOLD, NO_COMMON_LOAD) if s in counts)
         told = [f"{DISPLAY_NAMES.get(r.method, r.method)} {r.statement} "
                 f"{DISPLAY_NAMES.get(r.control, r.control)} ({controls.READINGS[r.error]})"
-                for r in found.itertuples() if r.statement != controls.UNTOLD]
+                for r in found.itertuples() if r.statement not in (controls.UNTOLD, controls.EQUIVALENT)]
         lines.append(f"- {title}: of {len(found)} comparisons, {said or 'none'}"
                      + (f"; {'; '.join(told)}." if told else "."))
     return lines
@@ -79,7 +107,8 @@ def environments_markdown(environments: dict, reported: dict, max_load: float) -
     was run, the load-accuracy frontier and which method dominates where.
 
     ``environments``: {title: {"point": name, "table_ci": inference.table_one_ci output,
-    "claims": that point's claims.csv frame, "frontier": frontier table or None}}.
+    "claims": that point's claims.csv frame, "frontier", "comparisons" and "frontier_claims":
+    its frontier table, ``controls.comparisons`` and ``controls.frontier_claims`` frames, or None}}.
     """
     lines = [
         "# The replication in each environment",
@@ -101,8 +130,9 @@ def environments_markdown(environments: dict, reported: dict, max_load: float) -
         if env["frontier"] is not None:
             lines += [f"### {title}: load-accuracy frontier", "", fr.dominance_text(env["frontier"], max_load)]
             lines += [f"### {title}: the utilities against the controls (equal load)", "", CONTROLS_INTRO,
-                      controls.control_text(env["frontier"], max_load)]
-            found = controls.frontier_claims(env["point"], env["frontier"])
+                      *_common_loads_table(env["comparisons"]), "",
+                      controls.control_text(env["comparisons"], max_load)]
+            found = env["frontier_claims"]
             if not found.empty:
                 lines += [CLAIMS_INTRO, ""]
                 lines += _claims_table(found, "mean CI gaps") + [""]

@@ -40,9 +40,10 @@ METHOD_COLOURS = {  # from seaborn's "colorblind" palette; Always (the baseline)
     "never": "#d55e00",
     "reward": "#cc78bc",
 }
-VERDICT_COLOURS = {  # a fixed legend: green for the two levels where a claim holds, red where it fails
+VERDICT_COLOURS = {  # a fixed legend: green where a claim holds, red where it fails, purple: no effect beyond δ
     claim_verdicts.REPRODUCED: "#1a9850",
     claim_verdicts.DIRECTION_HOLDS: "#a6d96a",
+    claim_verdicts.NEGLIGIBLE: "#b2abd2",
     claim_verdicts.INCONCLUSIVE: "#fee08b",
     claim_verdicts.CONTRADICTED: "#d73027",
     claim_verdicts.NOT_EVALUABLE: "#e0e0e0",
@@ -311,16 +312,18 @@ def threshold_histogram(utilities: dict, thresholds: dict, stem) -> tuple[Path, 
 FRONTIER_LABELS = {  # RMSE reading (stats.frontier.ERROR_COLUMNS) -> its axis label
     "median": "Median of paired RMSE changes vs Always (%)",
     "mean": "Change of the mean RMSE vs Always (%)",
+    "field_median": "Median of paired field-RMSE changes vs Always (%, added reading)",
+    "field_mean": "Change of the mean field RMSE vs Always (%, added reading)",
 }
 
 
 def frontier(table: pd.DataFrame, stem) -> tuple[Path, Path]:
-    """Attempted load (x) against the RMSE change vs Always (y), one panel per RMSE reading:
-    one line per swept method through its percentiles with 95% CI bars on both axes, Always
-    and Never as points."""
+    """Attempted load (x) against the RMSE change vs Always (y), one panel per RMSE reading (the
+    paper's quantile RMSE above, the added field RMSE below): one line per swept method through
+    its percentiles with 95% CI bars on both axes, Always and Never as points."""
     with matplotlib.rc_context(STYLE):
-        fig = _figure(figsize=(11.0, 4.4))
-        for ax, (reading, (column, low, high)) in zip(fig.subplots(1, 2), ERROR_COLUMNS.items()):
+        fig = _figure(figsize=(11.0, 8.8))
+        for ax, (reading, (column, low, high)) in zip(fig.subplots(2, 2).ravel(), ERROR_COLUMNS.items()):
             for method in method_order(table["method"]):
                 rows = table[table["method"] == method].sort_values("attempted_mean")
                 x, y = rows["attempted_mean"], rows[column]

@@ -15,7 +15,9 @@ import math
 
 import pandas as pd
 
-from msgutil.stats import claims as cl
+import numpy as np
+
+from msgutil.stats import claims as cl, margins as mg
 from msgutil.stats.analysis import format_number
 from msgutil.reports.replication import table_ci_section
 
@@ -23,117 +25,284 @@ LEVEL_RULES = {
     cl.REPRODUCED: "the 95% CI lies on the paper's side of 0 and holds the paper's value",
     cl.DIRECTION_HOLDS: "the CI lies on the paper's side of 0 but misses the paper's value "
                         "(or the paper gives none)",
-    cl.INCONCLUSIVE: "the CI reaches 0",
+    cl.NEGLIGIBLE: "the CI lies strictly within ±δ, the estimand's equivalence margin: no effect beyond "
+                   "δ (two one-sided tests at 2.5% each), whether or not the CI also excludes 0",
+    cl.INCONCLUSIVE: "the CI reaches 0 and reaches past ±δ: undecided",
     cl.CONTRADICTED: "the CI lies wholly on the other side of 0",
     cl.NOT_EVALUABLE: "the estimate is undefined (a method or pair is missing)",
     cl.MATCHED: "the environment was chosen to match this estimand (`team_matched`), so it is no "
                 "evidence and is left out of every count",
 }
+MARGIN_WORDS = {
+    "rmse_pct": "pp of RMSE change",
+    "load_pct": "pp of load change",
+    "count": "transmissions per step per step",
+    "rmse": "field units of RMSE",
+}
+SENSITIVITY = (0.5, 1.0, 2.0)  # margins as multiples of the configured δ
+WIDTH_POINTS = ("default", "team_matched")  # the points of the CI-width comparison's own columns
 
 
-def _points_with(rows: pd.DataFrame, levels) -> list[str]:
-    return rows.loc[rows["verdict"].isin(levels), "point"].tolist()
+def _points_with(rows: pd.DataFrame, levels, column: str = "verdict") -> list[str]:
+    return rows.loc[rows[column].isin(levels), "point"].tolist()
 
 
 def _names(points: list[str]) -> str:
     return ", ".join(f"`{p}`" for p in points) if points else "none"
 
 
+def _interval(r) -> str:
+    return "n/a" if math.isnan(r.estimate) else f"{r.estimate:.4g} [{r.ci_low:.4g}, {r.ci_high:.4g}]"
+
+
+def _margin_unit(row) -> str:
+    """The ``statistics.margins`` key of a claims row (``margins.margin_unit``)."""
+    return mg.margin_unit(row["unit"], row["reading"] if isinstance(row["reading"], str) else "")
+
+
 def _claim_section(claim: str, rows: pd.DataFrame, reported: dict) -> list[str]:
     first = rows.iloc[0]
     paper_text = reported["claims"].get(first["parent"], "stated in the paper's discussion (no effect size given)")
+    negligible = _points_with(rows, [cl.NEGLIGIBLE])
+    margin = "" if math.isnan(first["margin"]) else f" Margin δ = {first['margin']:g}."
     lines = [
         f"### {claim}",
         "",
-        f"{first['description']}. Paper: {paper_text} Paper value: {format_number(first['paper_value'], '.4g')}.",
+        f"{first['description']}. Paper: {paper_text} Paper value: {format_number(first['paper_value'], '.4g')}."
+        f"{margin}",
         "",
         f"- holds (reproduced) at: {_names(_points_with(rows, [cl.REPRODUCED]))}",
         f"- holds in direction only at: {_names(_points_with(rows, [cl.DIRECTION_HOLDS]))}",
+        f"- negligible (no effect beyond ±δ; {_negligible_bearing(first)} the claim) at: {_names(negligible)}",
         f"- inconclusive at: {_names(_points_with(rows, [cl.INCONCLUSIVE]))}",
         f"- fails (contradicted) at: {_names(_points_with(rows, [cl.CONTRADICTED]))}",
     ]
     for level in cl.UNJUDGED:
         if rows["verdict"].eq(level).any():
             lines.append(f"- {level} at: {_names(_points_with(rows, [level]))}")
-    lines += ["", "| Point | Estimate [95% CI] | p | p (Holm) | Verdict | Direction-only rule |",
-              "|:---|---:|---:|---:|:---|:---|"]
+    lines += ["", "| Point | Estimate [95% CI] | p | p (Holm) | Verdict | Claim is | Seeds to decide "
+              "| Direction-only rule |", "|:---|---:|---:|---:|:---|:---|---:|:---|"]
     for r in rows.itertuples(index=False):
-        interval = "n/a" if math.isnan(r.estimate) else (
-            f"{r.estimate:.4g} [{r.ci_low:.4g}, {r.ci_high:.4g}]")
         old = r.direction_only_verdict if isinstance(r.direction_only_verdict, str) else "n/a"
-        lines.append(f"| {r.point} | {interval} | {format_number(r.p, '.3g')} | "
-                     f"{format_number(r.p_holm, '.3g')} | **{r.verdict}** | {old} |")
+        seeds = "" if math.isnan(r.seeds_needed) else mg.reach_text(r.seeds_needed)
+        lines.append(f"| {r.point} | {_interval(r)} | {format_number(r.p, '.3g')} | "
+                     f"{format_number(r.p_holm, '.3g')} | **{r.verdict}** | {r.bearing} | {seeds} | {old} |")
+    return lines + [""]
+
+
+def _negligible_bearing(row) -> str:
+    return "supports" if cl.bearing(cl.NEGLIGIBLE, int(row["side"]), bool(row["strict"])) == cl.SUPPORTS \
+        else "contradicts"
+
+
+def _judged(claims: pd.DataFrame) -> pd.DataFrame:
+    return claims[~claims["verdict"].isin(cl.UNJUDGED)]
+
+
+def _undecided_seeds(rows: pd.DataFrame) -> str:
+    seeds = rows.loc[rows["bearing"] == cl.UNDECIDED, "seeds_needed"]
+    if seeds.empty:
+        return ""
+    low, high = seeds.min(), seeds.max()
+    span = mg.reach_text(low) if low == high else f"{mg.reach_text(low)} to {mg.reach_text(high)}"
+    return f"; {span} seeds would decide"
+
+
+def _summary(claims: pd.DataFrame, reported: dict) -> list[str]:
+    """One line per estimand of the paper's metric: where it is supported, negligible, contradicted
+    and undecided, and how many seeds would decide the undecided."""
+    lines = ["## In one screen", "",
+             "Each estimand of the paper's claims under the paper's error metric (Table I's median reading, "
+             "and `_mean`, the text's): the points where the replication supports it, finds no effect "
+             "beyond its margin δ (*negligible*, which supports a \"does not worsen\" claim and "
+             "contradicts a claimed effect), contradicts it, or cannot decide (with the seeds that "
+             "would decide, from the 1/√n shrinking of today's CI). The added field-error reading "
+             "(`_field`, `_field_mean`) is in the tables below.", ""]
+    paper = claims[~claims["reading"].fillna("").str.startswith("field")]
+    for claim, rows in paper.groupby("claim", sort=False):
+        judged = _judged(rows)
+        if judged.empty:
+            continue
+        said = []
+        for label, mask in (
+            ("supported", (judged["bearing"] == cl.SUPPORTS) & (judged["verdict"] != cl.NEGLIGIBLE)),
+            ("negligible", judged["verdict"] == cl.NEGLIGIBLE),
+            ("contradicted", (judged["bearing"] == cl.CONTRADICTS) & (judged["verdict"] != cl.NEGLIGIBLE)),
+            ("undecided", judged["bearing"] == cl.UNDECIDED),
+        ):
+            points = judged.loc[mask, "point"].tolist()
+            if points:
+                where = "every point" if len(points) == len(judged) else _names(points)
+                said.append(f"{label} at {where}" + (_undecided_seeds(judged) if label == "undecided" else ""))
+        tail = f" (negligible {_negligible_bearing(rows.iloc[0])} it)" if (judged["verdict"] == cl.NEGLIGIBLE).any() \
+            else ""
+        lines.append(f"- **{claim}**{tail}: " + "; ".join(said) + f" ({len(judged)} judged).")
+    return lines + [""]
+
+
+def _mapping(claims: pd.DataFrame) -> list[str]:
+    """What a negligible verdict means for each claim, from its direction."""
+    lines = ["What *negligible* means for each claim (from the claim's direction):", ""]
+    first = claims.drop_duplicates("claim")
+    supports = [r.claim for r in first.itertuples() if r.side != 0 and _negligible_bearing(r._asdict()) == "supports"]
+    contradicts = [r.claim for r in first.itertuples() if r.side != 0 and r.claim not in supports]
+    lines.append("- supports the claim (a \"does not worsen\" claim: no worsening beyond δ): "
+                 + (", ".join(f"`{c}`" for c in supports) or "no claim"))
+    lines.append("- contradicts the claim in practice (the claim is of an effect; none beyond δ is found): "
+                 + (", ".join(f"`{c}`" for c in contradicts) or "no claim"))
+    exact = first.loc[first["side"] == 0, "claim"].tolist()
+    if exact:
+        lines.append("- has no margin (an exact count, reproduced or contradicted): "
+                     + ", ".join(f"`{c}`" for c in exact))
+    return lines + [""]
+
+
+def _margins(claims: pd.DataFrame) -> list[str]:
+    given = {_margin_unit(row): row["margin"] for row in claims.to_dict("records") if not math.isnan(row["margin"])}
+    if not given:
+        return ["No equivalence margin was given: no estimand can be negligible.", ""]
+    said = "; ".join(f"`{key}` δ = {margin:g} {MARGIN_WORDS[key]}" for key, margin in given.items())
+    return [f"Equivalence margins (config `statistics.margins`, fixed from the paper's numbers before any "
+            f"result they judge was computed; docs/interpretations.md, \"Equivalence margins\"): {said}.", ""]
+
+
+def _recount(claims: pd.DataFrame, factor: float | None) -> pd.Series:
+    """Verdict counts of the judged claims with every margin times ``factor`` (None: no margin)."""
+    levels = []
+    for r in _judged(claims).itertuples(index=False):
+        paper = None if math.isnan(r.paper_value) else r.paper_value
+        margin = None if factor is None or math.isnan(r.margin) else factor * r.margin
+        levels.append(cl.verdict(r.estimate, r.ci_low, r.ci_high, paper, int(r.side), bool(r.strict), margin))
+    return pd.Series(levels, dtype=object).value_counts()
+
+
+def _sensitivity(claims: pd.DataFrame) -> list[str]:
+    """The verdict counts without a margin and at 0.5δ, δ and 2δ."""
+    columns = {"no margin": _recount(claims, None)} | {f"{f:g}δ": _recount(claims, f) for f in SENSITIVITY}
+    total = len(_judged(claims))
+    lines = ["## Verdicts and the margin", "",
+             f"Counts of the {total} judged (point, estimand) pairs of the study (both error metrics) "
+             "under each margin; \"no margin\" is the scale without the negligible level.", "",
+             "| Verdict | " + " | ".join(columns) + " |", "|:---|" + "---:|" * len(columns)]
+    for level in (cl.REPRODUCED, cl.DIRECTION_HOLDS, cl.NEGLIGIBLE, cl.INCONCLUSIVE, cl.CONTRADICTED):
+        lines.append(f"| {level} | " + " | ".join(str(int(c.get(level, 0))) for c in columns.values()) + " |")
+    share = {name: 100 * c.get(cl.INCONCLUSIVE, 0) / total if total else math.nan for name, c in columns.items()}
+    lines.append("| *share inconclusive* | " + " | ".join(f"{v:.0f}%" for v in share.values()) + " |")
+    return lines + [""]
+
+
+def _seeds_table(claims: pd.DataFrame) -> list[str]:
+    """Every undecided (point, estimand), sorted by the seeds that would decide it."""
+    open_ = claims[claims["bearing"] == cl.UNDECIDED].sort_values(["seeds_needed", "point", "claim"],
+                                                                   kind="stable")
+    lines = ["## The seeds each open question needs", "",
+             f"Every undecided (point, estimand), sorted by the seeds at which its 95% CI would exclude 0 or "
+             f"fall within ±δ, if the estimate stayed and the CI shrank as 1/√n "
+             f"(`msgutil.stats.margins.seeds_needed`; medians of discrete counts shrink in steps, so read it "
+             f"as an order of magnitude). Above {mg.SEEDS_OUT_OF_REACH:,} seeds it is out of reach here.", ""]
+    if open_.empty:
+        return lines + ["No estimand is undecided.", ""]
+    reach = open_["seeds_needed"] <= mg.SEEDS_OUT_OF_REACH
+    lines += [f"{int(reach.sum())} of {len(open_)} undecided estimands would be decided within "
+              f"{mg.SEEDS_OUT_OF_REACH:,} seeds.", "",
+              "| Point | Estimand | Estimate [95% CI] | δ | Seeds now | Seeds to decide |",
+              "|:---|:---|---:|---:|---:|---:|"]
+    lines += [f"| {r.point} | {r.claim} | {_interval(r)} | {r.margin:g} | {int(r.n_seeds)} | "
+              f"{mg.reach_text(r.seeds_needed)} |" for r in open_.itertuples(index=False)]
+    return lines + [""]
+
+
+def _width_ratios(claims: pd.DataFrame) -> list[str]:
+    """CI width of each field-error estimand over its quantile-RMSE twin's, per point."""
+    field = claims[claims["reading"].fillna("").str.startswith("field")]
+    if field.empty:
+        return []
+    width = claims.assign(width=claims["ci_high"] - claims["ci_low"]).set_index(["point", "claim"])["width"]
+    twins = {}
+    for claim in field["claim"].unique():
+        base = claim.replace("_field", "")
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = width.xs(claim, level="claim") / width.xs(base, level="claim")
+        twins[base] = ratio.replace([np.inf, -np.inf], np.nan)
+    points = [p for p in WIDTH_POINTS if p in claims["point"].unique()]
+    lines = ["## What the field-error reading buys", "",
+             "The added reading is the RMSE of eq. 5's pooled mean against the field over every valid point "
+             "(not the paper's metric). Each cell: its 95% CI's width over the quantile-RMSE twin's at the "
+             "same point (below 1: the field reading is the sharper); n/a where the twin's CI has zero width.",
+             "", "| Estimand (quantile RMSE) | " + " | ".join(f"`{p}`" for p in points)
+             + " | median over all points |", "|:---|" + "---:|" * (len(points) + 1)]
+    for base, ratio in twins.items():
+        cells = [format_number(ratio.get(p, math.nan), ".2f") for p in points]
+        lines.append(f"| {base} | " + " | ".join(cells) + f" | {format_number(ratio.median(), '.2f')} |")
     return lines + [""]
 
 
 def _conclusion(claims: pd.DataFrame, matched: list) -> list[str]:
-    """Plain-language summary from the verdict counts alone."""
+    """Plain-language summary from the verdicts' bearing on the claims alone."""
     always, never, mixed = [], [], []
     for claim, rows in claims.groupby("claim", sort=False):
-        evaluated = rows[~rows["verdict"].isin(cl.UNJUDGED)]
-        holds = evaluated["verdict"].isin(cl.HOLDS)
+        evaluated = _judged(rows)
+        supports = evaluated["bearing"] == cl.SUPPORTS
         if evaluated.empty:
             continue
-        (always if holds.all() else never if not holds.any() else mixed).append((claim, evaluated))
+        (always if supports.all() else never if not supports.any() else mixed).append((claim, evaluated))
     n_points = claims["point"].nunique()
-    lines = []
-    lines.append(f"Over {n_points} study point(s): "
-                 f"{len(always)} claim(s) hold at every point where they can be evaluated, "
-                 f"{len(mixed)} hold at some points only and {len(never)} hold nowhere.")
+    lines = [f"Over {n_points} study point(s): "
+             f"{len(always)} estimand(s) are supported at every point where they are judged, "
+             f"{len(mixed)} at some points only and {len(never)} nowhere."]
     if always:
         lines.append(f"Robust: {', '.join(c for c, _ in always)}.")
     for claim, rows in mixed:
-        lines.append(f"`{claim}` holds at {_names(_points_with(rows, cl.HOLDS))} and fails or is "
-                     f"inconclusive at {_names(rows.loc[~rows['verdict'].isin(cl.HOLDS), 'point'].tolist())}.")
+        parts = [f"{word} at {_names(points)}" for word, bearing in
+                 (("supported", cl.SUPPORTS), ("contradicted", cl.CONTRADICTS), ("undecided", cl.UNDECIDED))
+                 if (points := _points_with(rows, [bearing], "bearing"))]
+        lines.append(f"`{claim}` is {', '.join(parts[:-1])} and {parts[-1]}.")
     if never:
         lines.append(f"Not supported anywhere: {', '.join(c for c, _ in never)}.")
     sized = claims[claims["paper_value"].notna() & ~claims["verdict"].isin(cl.UNJUDGED)]
     n_reproduced = int(sized["verdict"].eq(cl.REPRODUCED).sum())
     n_direction = int(sized["verdict"].eq(cl.DIRECTION_HOLDS).sum())
-    lines.append(f"Of the {len(sized)} evaluable (point, claim) pairs where the paper gives an effect size, "
+    lines.append(f"Of the {len(sized)} evaluable (point, estimand) pairs where the paper gives an effect size, "
                  f"{n_reproduced} reproduce it (the paper's value is inside the CI) and {n_direction} more "
                  "hold in direction only.")
     for env in matched:
-        rows = claims[(claims["point"] == env["point"]) & ~claims["verdict"].isin(cl.UNJUDGED)]
-        holding = rows.loc[rows["verdict"].isin(cl.HOLDS), "claim"].tolist()
-        failing = rows.loc[rows["verdict"] == cl.CONTRADICTED, "claim"].tolist()
+        rows = _judged(claims[claims["point"] == env["point"]])
+        holding = rows.loc[rows["bearing"] == cl.SUPPORTS, "claim"].tolist()
+        failing = rows.loc[rows["bearing"] == cl.CONTRADICTS, "claim"].tolist()
         lines.append(f"In the {env['kind']} environment (`{env['point']}`) {len(holding)} of {len(rows)} judged "
-                     f"claims hold ({', '.join(holding) or 'none'}) and {len(failing)} are contradicted "
-                     f"({', '.join(failing) or 'none'}).")
+                     f"estimands are supported ({', '.join(holding) or 'none'}) and {len(failing)} are "
+                     f"contradicted ({', '.join(failing) or 'none'}).")
     return ["## Conclusion", "", " ".join(lines), ""]
 
 
-def _readings(labels: list[str]) -> str:
-    return ", ".join(f"*{label}*" for label in labels) if labels else "none"
-
-
 def _by_reading(claims: pd.DataFrame, readings: dict) -> list[str]:
-    """Claim by claim, where it holds under each model reading (``readings``: {point: label},
-    points of one label pooled) and each RMSE reading (the claim ids: ``_mean`` is the text's)."""
+    """Estimand by estimand, where it is supported under each model reading (``readings``:
+    {point: label}, points of one label pooled) and each RMSE reading (the claim ids' suffixes)."""
     labels = list(dict.fromkeys(readings[p] for p in claims["point"].unique()))
     lines = ["## Where each claim holds, by model reading and RMSE reading", "",
-             "Each cell: the number of points of that GP reading where the claim holds (reproduced or "
-             "direction holds), of those where it is judged. A claim id ending in `_mean` is the text's "
-             "RMSE reading (change of the mean RMSE), its twin without the suffix Table I's (median of "
-             "the paired changes).", "",
+             "Each cell: the number of points of that GP reading where the estimand is supported (it holds, "
+             "or is negligible for a \"does not worsen\" claim), of those where it is judged. Suffixes: "
+             "none, Table I's reading (median of the paired changes); `_mean`, the text's (change of the "
+             "mean RMSE); `_field` and `_field_mean`, the same two statistics of the added field RMSE.", "",
              "| Claim | RMSE reading | " + " | ".join(labels) + " |",
              "|:---|:---|" + "---:|" * len(labels)]
     sentences = []
     for claim, rows in claims.groupby("claim", sort=False):
-        judged = rows[~rows["verdict"].isin(cl.UNJUDGED)].assign(label=lambda f: f["point"].map(readings))
-        cells, where = [], {"holds": [], "mixed": [], "fails": []}
+        judged = _judged(rows).assign(label=lambda f: f["point"].map(readings))
+        cells, where = [], {"at every judged point under": [], "at some points under": [], "nowhere under": []}
         for label in labels:
             group = judged[judged["label"] == label]
-            n_hold = int(group["verdict"].isin(cl.HOLDS).sum())
+            n_hold = int(group["bearing"].eq(cl.SUPPORTS).sum())
             cells.append(f"{n_hold}/{len(group)}" if len(group) else "–")
             if len(group):
-                where["holds" if n_hold == len(group) else "fails" if n_hold == 0 else "mixed"].append(label)
+                key = ("at every judged point under" if n_hold == len(group)
+                       else "nowhere under" if n_hold == 0 else "at some points under")
+                where[key].append(label)
         reading = rows["reading"].iloc[0] if isinstance(rows["reading"].iloc[0], str) else ""
         lines.append(f"| {claim} | {reading or '–'} | " + " | ".join(cells) + " |")
-        if reading:
-            sentences.append(f"- `{claim}` ({reading} RMSE): holds at every judged point under "
-                             f"{_readings(where['holds'])}; at some points under {_readings(where['mixed'])}; "
-                             f"nowhere under {_readings(where['fails'])}.")
+        said = [f"{key} {', '.join(f'*{label}*' for label in found)}" for key, found in where.items() if found]
+        if reading and said:
+            sentences.append(f"- `{claim}` ({reading} reading): supported " + "; ".join(said) + ".")
     return lines + ["", *sentences, ""]
 
 
@@ -150,12 +319,18 @@ def study_markdown(claims: pd.DataFrame, tables_ci: dict, matched: list, reporte
         f"Study points: {_names(points)}. Each claim of the paper is split into single estimands, "
         "each estimated with a 95% cluster-bootstrap CI over seeds (the seed is the unit of "
         "replication) and a one-sided p in the paper's direction, Holm-adjusted over the claims of a "
-        "point. Verdicts:",
+        "point (the paper's error metric and the added field-error reading are two families).",
+        "",
+        "![Claims map](figures/claims_map.png)",
         "",
     ]
+    lines += _summary(claims, reported)
+    lines += ["## Verdicts", ""]
     lines += [f"- **{level}**: {rule};" for level, rule in LEVEL_RULES.items()]
-    lines += ["", "The direction-only rules of the replication report are kept as a secondary column.", "",
-              "## Claims by condition", ""]
+    lines += ["", "The direction-only rules of the replication report are kept as a secondary column.", ""]
+    lines += _margins(claims) + _mapping(claims) + _sensitivity(claims) + _seeds_table(claims)
+    lines += _width_ratios(claims)
+    lines += ["## Claims by condition", ""]
     for claim, rows in claims.groupby("claim", sort=False):
         lines += _claim_section(claim, rows, reported)
     for env in matched:

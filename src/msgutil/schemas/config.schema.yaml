@@ -352,6 +352,33 @@ properties:
         type: integer
         minimum: 0
         default: 0
+      margins:
+        description: >
+          Smallest effects of interest, one per unit of the claims' estimands, fixed before the
+          results they judge (docs/interpretations.md, "Equivalence margins"). An estimand whose
+          95% CI lies strictly within +-margin is "negligible": no effect beyond the margin (two
+          one-sided tests at 2.5% each). Give all four or leave the mapping out.
+        type: object
+        additionalProperties: false
+        required: [rmse_pct, load_pct, count, rmse]
+        default: {rmse_pct: 1.84, load_pct: 10.0, count: 0.01, rmse: 5.0e-4}
+        properties:
+          rmse_pct:
+            description: Percentage points of an RMSE change (either statistic, either error metric); default the paper's smallest reported RMSE effect, Action's -1.84%.
+            type: number
+            exclusiveMinimum: 0
+          load_pct:
+            description: Percentage points of a load change; default the paper's smallest load difference it draws a conclusion from, Reward's 52.5% against Action's 42.5%.
+            type: number
+            exclusiveMinimum: 0
+          count:
+            description: Transmissions per step, per step (the time trends); default 0.01, under 0.4 transmissions per step over the 40-step mission.
+            type: number
+            exclusiveMinimum: 0
+          rmse:
+            description: RMSE in field units (the handshake's mean paired difference); default 5e-4, 1% of the sensor noise sd 0.05.
+            type: number
+            exclusiveMinimum: 0
   compute:
     type: object
     additionalProperties: false

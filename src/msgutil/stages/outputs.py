@@ -78,7 +78,7 @@ def point_statistics(config: dict, point: str, cells_parquet, steps_parquet, rep
     handshake over seeds, and the controls table (``inference.controls_table_ci``: the
     controls and users' methods with the same columns and CIs, against Always).
 
-    Config keys: ``mission`` (n_robots, budget) and ``statistics`` (n_resamples, seed).
+    Config keys: ``mission`` (n_robots, budget) and ``statistics`` (n_resamples, seed, margins).
     """
     every = pd.read_parquet(cells_parquet)
     cells, steps = analysis.paper_cells(every), _paper(steps_parquet)
@@ -87,7 +87,8 @@ def point_statistics(config: dict, point: str, cells_parquet, steps_parquet, rep
     context = {"n_robots": mission["n_robots"], "steps": mission["n_robots"] * mission["budget"]}
     reported = read_yaml(reported_yaml)
     matched = TEAM_MATCHED_CLAIMS if point == TEAM_MATCHED else ()
-    _write_csv(claims.point_claims(point, cells, steps, reported, n_resamples, seed, context, matched), out_claims_csv)
+    _write_csv(claims.point_claims(point, cells, steps, reported, n_resamples, seed, context, matched,
+                                   statistics["margins"]), out_claims_csv)
     table_ci = inference.table_one_ci(cells, n_resamples, seed)
     _write_csv(table_ci, out_table_ci_csv)
     write_text(out_table_ci_md, inference.table_ci_markdown(table_ci))
@@ -195,21 +196,27 @@ def team_matched_summary(choice: dict) -> dict:
 
 
 def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dict, out_csv,
-                   point: str | None = None, out_claims_csv=None) -> None:
+                   point: str | None = None, out_comparisons_csv=None, out_claims_csv=None) -> None:
     """The frontier table from the point's cells and {percentile: collected cells / thresholds.yaml},
-    and the point's frontier claims ("beats distance-only at equal load",
+    every utility x control x reading comparison at equal load (``controls.comparisons``) and
+    the point's frontier claims ("beats distance-only at equal load",
     ``controls.frontier_claims``) beside it."""
     stats_ = config["statistics"]
+    cells = pd.read_parquet(point_cells)
     table = frontier.frontier_table(
-        pd.read_parquet(point_cells),
+        cells,
         {pct: pd.read_parquet(path) for pct, path in sweep_cells.items()},
         {pct: experiment.read_thresholds(path) for pct, path in thresholds.items()},
         stats_["n_resamples"],
         stats_["seed"],
     )
     _write_csv(table, out_csv)
-    if out_claims_csv is not None:
-        _write_csv(control_stats.frontier_claims(point, table), out_claims_csv)
+    if out_comparisons_csv is None:
+        return
+    margin = stats_["margins"]["rmse_pct"]
+    found = control_stats.comparisons(table, margin, int(cells["seed"].nunique()))
+    _write_csv(found, out_comparisons_csv)
+    _write_csv(control_stats.frontier_claims(point, found), out_claims_csv)
 
 
 def frontier_figure(table_csv, stem) -> None:
@@ -222,14 +229,22 @@ def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs:
     """results/environments.md from each environment's point files.
 
     ``names`` {point: title}, aligned with ``tables_ci`` and ``claims_csvs``;
-    ``frontier_csvs`` {point: frontier.csv} for the points that have a frontier.
+    ``frontier_csvs`` {point: (frontier.csv, frontier_comparisons.csv, frontier_claims.csv)}
+    for the points that have a frontier.
     """
+    def frontier_files(point):
+        if point not in frontier_csvs:
+            return {"frontier": None, "comparisons": None, "frontier_claims": None}
+        table, found, claims_csv = (pd.read_csv(p, keep_default_na=False, na_values=[""])
+                                    for p in frontier_csvs[point])
+        return {"frontier": table, "comparisons": found, "frontier_claims": claims_csv}
+
     envs = {
         title: {
             "point": point,
             "table_ci": pd.read_csv(table_ci),
             "claims": pd.read_csv(claims_csv),
-            "frontier": pd.read_csv(frontier_csvs[point]) if point in frontier_csvs else None,
+            **frontier_files(point),
         }
         for (point, title), table_ci, claims_csv in zip(names.items(), tables_ci, claims_csvs, strict=True)
     }

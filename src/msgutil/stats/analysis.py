@@ -3,7 +3,7 @@
 Inputs are the simulator's frames:
 
 - ``cells``: one row per simulated cell with columns ``method, quantile_set, seed,
-  handshake, threshold, attempted, successful, rmse``.
+  handshake, threshold, attempted, successful, rmse, field_rmse``.
 - ``steps``: one row per (cell, global planning step) with the cell keys
   ``method, quantile_set, seed, handshake`` plus ``step, robot, row, col, utility,
   sent, attempted, successful``.
@@ -51,9 +51,27 @@ TABLE_COLUMNS = [
     "rmse_mean_increase_pct",
     "rmse_changed_share_pct",
 ]
-# The two readings of the paper's RMSE comparison (docs/interpretations.md, "Table I"):
-# Table I's "median" (of the paired % changes) and the text's "mean" (% change of the mean RMSE).
-RMSE_READINGS = {"median": "rmse_median_increase_pct", "mean": "rmse_mean_increase_pct"}
+# The added field-error reading's two entries, in the CI tables beside Table I's columns,
+# never in Table I itself (docs/interpretations.md, "Field error (an added reading)").
+FIELD_COLUMNS = ["field_rmse_median_increase_pct", "field_rmse_mean_increase_pct"]
+CI_COLUMNS = TABLE_COLUMNS + FIELD_COLUMNS
+# The readings of the RMSE comparison (docs/interpretations.md, "Table I"): Table I's "median"
+# (of the paired % changes) and the text's "mean" (% change of the mean RMSE) of the paper's
+# quantile RMSE, then the same two statistics of the added field RMSE. Reading -> its column.
+RMSE_READINGS = {
+    "median": "rmse_median_increase_pct",
+    "mean": "rmse_mean_increase_pct",
+    "field_median": FIELD_COLUMNS[0],
+    "field_mean": FIELD_COLUMNS[1],
+}
+PAPER_READINGS = ("median", "mean")  # the readings of the paper's own error metric
+# reading -> (cell column of its error, its statistic: "median" or "mean")
+READING_PARTS = {
+    "median": ("rmse", "median"),
+    "mean": ("rmse", "mean"),
+    "field_median": ("field_rmse", "median"),
+    "field_mean": ("field_rmse", "mean"),
+}
 ZERO_METHODS = ("wilcox", "zsplit")
 HEADLINE_ZERO_METHOD = "wilcox"
 # Units (msgutil.numerics.UNITS) of the handshake statistics' JSON keys; other keys are RMSE differences.
@@ -116,9 +134,10 @@ def percent_change_vs_always(
     return _sort_by_method(pairs, PAIR_KEYS)
 
 
-def rmse_pairs(cells: pd.DataFrame) -> pd.DataFrame:
-    """``percent_change_vs_always`` of the RMSE, only the pairs with a defined change."""
-    pairs = percent_change_vs_always(cells, "rmse")
+def rmse_pairs(cells: pd.DataFrame, metric: str = "rmse") -> pd.DataFrame:
+    """``percent_change_vs_always`` of an error ``metric`` (``rmse``, the paper's quantile RMSE,
+    or ``field_rmse``), only the pairs with a defined change."""
+    pairs = percent_change_vs_always(cells, metric)
     return pairs[np.isfinite(pairs["pct_change"].to_numpy(dtype=float))]
 
 

@@ -14,11 +14,16 @@ the utility method is
 - *above* where its interpolated lower bound is over the control's upper bound,
 - undecided otherwise (the CIs overlap).
 
-The statement over the curve: *below* if it is below somewhere and above nowhere, *not below*
-if it is above somewhere and below nowhere, *mixed* if both, *cannot be told* if the CIs
-overlap at every common load (or there is none). ``error`` names the error column (one per
-RMSE reading, e.g. ``rmse_change_pct``); its CI columns are ``<stem>_ci_low``/``_ci_high``
-for ``<stem>_pct``.
+The gap at a load is the interval [control's lower bound minus the method's upper bound,
+control's upper bound minus the method's lower bound]: it holds every difference both CIs
+allow. The statement over the curve: *equivalent within ±δ* if the gap lies strictly within
+(-δ, δ) at every common load (δ: config ``statistics.margins.rmse_pct``); otherwise *below*
+if it is below somewhere and above nowhere, *not below* if it is above somewhere and below
+nowhere, *mixed* if both, *cannot be told* if the CIs overlap at every common load (or there
+is none). ``seeds_needed`` keeps every point's estimates and shrinks each CI as 1/√n
+(``msgutil.stats.margins``): the seeds at which the CIs would come apart at some load or
+every gap would fall within ±δ. ``error`` names the error column (one per RMSE reading,
+e.g. ``rmse_change_pct``); its CI columns are ``<stem>_ci_low``/``_ci_high`` for ``<stem>_pct``.
 """
 
 from __future__ import annotations
@@ -29,21 +34,35 @@ import numpy as np
 import pandas as pd
 
 from msgutil.numerics import commit
+from msgutil.stats import margins as mg
 from msgutil.stats.analysis import DISPLAY_NAMES, method_order
-from msgutil.stats.claims import COLUMNS as CLAIM_COLUMNS, CONTRADICTED, DIRECTION_HOLDS, INCONCLUSIVE, NOT_EVALUABLE
+from msgutil.stats.claims import (
+    COLUMNS as CLAIM_COLUMNS,
+    CONTRADICTED,
+    DIRECTION_HOLDS,
+    INCONCLUSIVE,
+    NEGLIGIBLE,
+    NOT_EVALUABLE,
+    READING_SUFFIX,
+    bearing,
+)
 from msgutil.stats.frontier import ERROR_COLUMNS
 
 CONTROLS = ("distance", "random")
 ENDPOINTS = ("always", "never")
 BELOW, NOT_BELOW, MIXED, UNTOLD = "below", "not below", "mixed", "cannot be told"
+EQUIVALENT = "equivalent"
 # The RMSE readings of a frontier table (``frontier.ERROR_COLUMNS``): error column -> what it is.
 READINGS = {
     ERROR_COLUMNS["median"][0]: "median of paired RMSE changes vs Always",
     ERROR_COLUMNS["mean"][0]: "change of the mean RMSE vs Always",
+    ERROR_COLUMNS["field_median"][0]: "median of paired field-RMSE changes vs Always (added reading)",
+    ERROR_COLUMNS["field_mean"][0]: "change of the mean field RMSE vs Always (added reading)",
 }
 READING_NAMES = {column: name for name, (column, _, _) in ERROR_COLUMNS.items()}  # as claims.csv's reading
 CLAIM = "beats_distance_equal_load"
-VERDICT_OF = {BELOW: DIRECTION_HOLDS, NOT_BELOW: CONTRADICTED, MIXED: INCONCLUSIVE, UNTOLD: INCONCLUSIVE}
+VERDICT_OF = {BELOW: DIRECTION_HOLDS, NOT_BELOW: CONTRADICTED, EQUIVALENT: NEGLIGIBLE, MIXED: INCONCLUSIVE,
+              UNTOLD: INCONCLUSIVE}
 
 
 def ci_columns(error: str) -> tuple[str, str]:
@@ -77,19 +96,25 @@ def _curve(table: pd.DataFrame, method: str) -> pd.DataFrame:
     return rows.sort_values(["attempted_mean", "percentile"], kind="stable")
 
 
-def compare(table: pd.DataFrame, method: str, control: str, error: str = "rmse_change_pct") -> dict:
-    """``method`` against ``control`` at the control's loads (module docstring).
+def compare(table: pd.DataFrame, method: str, control: str, error: str = "rmse_change_pct",
+            margin: float | None = None, n_seeds: int | None = None) -> dict:
+    """``method`` against ``control`` at the control's loads (module docstring); without a
+    ``margin`` nothing is equivalent, without ``n_seeds`` seeds_needed is NaN.
 
     Returns {method, control, error, statement, n_loads, n_below, n_above, load_from, load_to,
     difference (mean over the common loads of control minus method error; > 0: the method's
-    error is lower), difference_low / _high (the same of the CI gaps: control lower bound
-    minus method upper bound, control upper bound minus method lower bound)}.
+    error is lower), difference_low / _high (the same of the gaps: control lower bound
+    minus method upper bound, control upper bound minus method lower bound), largest_gap
+    (the largest |bound| of a gap over the loads), margin, n_seeds, seeds_needed (statements
+    mixed and cannot be told only)}.
     """
     low, high = ci_columns(error)
     mine, theirs = _curve(table, method), _curve(table, control)
     out = {"method": method, "control": control, "error": error, "n_loads": 0, "n_below": 0, "n_above": 0,
            "load_from": math.nan, "load_to": math.nan, "difference": math.nan,
-           "difference_low": math.nan, "difference_high": math.nan, "statement": UNTOLD}
+           "difference_low": math.nan, "difference_high": math.nan, "largest_gap": math.nan,
+           "margin": math.nan if margin is None else margin, "n_seeds": math.nan if n_seeds is None else n_seeds,
+           "seeds_needed": math.nan, "statement": UNTOLD}
     if mine.empty or theirs.empty:
         return out
     load = mine["attempted_mean"].to_numpy(dtype=float)
@@ -100,24 +125,42 @@ def compare(table: pd.DataFrame, method: str, control: str, error: str = "rmse_c
         return out
     x = at["attempted_mean"].to_numpy(dtype=float)
     value, lo, hi = (np.interp(x, load, mine[c].to_numpy(dtype=float)) for c in (error, low, high))
-    below, above = hi < at[low].to_numpy(dtype=float), lo > at[high].to_numpy(dtype=float)
+    gap, gap_low, gap_high = (commit(x, "pct") for x in (  # at the printed resolution, as the claims' CIs
+        at[error].to_numpy(dtype=float) - value, at[low].to_numpy(dtype=float) - hi,
+        at[high].to_numpy(dtype=float) - lo))
+    below, above = gap_low > 0, gap_high < 0
     statement = {(True, False): BELOW, (False, True): NOT_BELOW, (True, True): MIXED}.get(
         (bool(below.any()), bool(above.any())), UNTOLD)
+    if margin is not None and all(mg.within(a, b, margin) for a, b in zip(gap_low, gap_high)):
+        statement = EQUIVALENT
+    seeds = math.nan
+    if statement in (MIXED, UNTOLD) and n_seeds is not None:  # a mixed curve decides only by equivalence
+        apart = float(np.max(mg.scale_excluding_zero(gap, gap_low, gap_high))) if statement == UNTOLD else 0.0
+        inside = float(np.min(mg.scale_within(gap, gap_low, gap_high, margin))) if margin is not None else 0.0
+        seeds = mg.seeds_for_scale(n_seeds, max(apart, inside))
     return out | {
         "n_loads": int(len(x)), "n_below": int(below.sum()), "n_above": int(above.sum()),
         "load_from": float(x.min()), "load_to": float(x.max()),
-        "difference": float(np.mean(at[error].to_numpy(dtype=float) - value)),
-        "difference_low": float(np.mean(at[low].to_numpy(dtype=float) - hi)),
-        "difference_high": float(np.mean(at[high].to_numpy(dtype=float) - lo)),
-        "statement": statement,
+        "difference": float(np.mean(gap)), "difference_low": float(np.mean(gap_low)),
+        "difference_high": float(np.mean(gap_high)),
+        "largest_gap": float(np.max(np.abs(np.concatenate([gap_low, gap_high])))),
+        "seeds_needed": seeds, "statement": statement,
     }
 
 
-def comparisons(table: pd.DataFrame) -> pd.DataFrame:
-    """``compare`` for every utility method x control present x RMSE reading of ``table``."""
+GAP_COLUMNS = ["difference", "difference_low", "difference_high", "largest_gap"]  # pp, committed
+
+
+def comparisons(table: pd.DataFrame, margin: float | None = None, n_seeds: int | None = None) -> pd.DataFrame:
+    """``compare`` for every RMSE reading x utility method x control present in ``table``, with
+    the loads, errors and gaps at their committed resolution."""
     controls = [c for c in CONTROLS if (table["method"] == c).any()]
-    rows = [compare(table, m, c, e) for e in readings(table) for m in utility_methods(table) for c in controls]
-    return pd.DataFrame(rows, columns=list(compare(table.iloc[:0], "", "").keys()))
+    rows = [compare(table, m, c, e, margin, n_seeds)
+            for e in readings(table) for m in utility_methods(table) for c in controls]
+    found = pd.DataFrame(rows, columns=list(compare(table.iloc[:0], "", "").keys()))
+    for columns, unit in ((["load_from", "load_to"], "count"), (GAP_COLUMNS, "pct")):
+        found[columns] = commit(found[columns].to_numpy(dtype=float), unit)
+    return found
 
 
 def _name(method: str) -> str:
@@ -125,48 +168,64 @@ def _name(method: str) -> str:
 
 
 def statement_text(row: dict, max_load: float) -> str:
-    """One comparison in words."""
+    """One comparison of ``comparisons`` in plain words."""
     m, c, reading = _name(row["method"]), _name(row["control"]), READINGS.get(row["error"], row["error"])
     if row["n_loads"] == 0:
-        return f"- {m} vs {c} ({reading}): no common load other than Always's or Never's, cannot be told."
-    where = f"at {row['n_loads']} load(s) of {c}'s curve in {row['load_from']:.1f}-{row['load_to']:.1f} of {max_load:g}"
+        return (f"- {m} against {c}, {reading}: the curves share no load other than Always's or Never's, "
+                "so they cannot be compared.")
+    n = row["n_loads"]
+    loads = (f"at {n} load{'s' if n > 1 else ''} of {c}'s curve" if n > 1 else f"at one load of {c}'s curve") + (
+        f" ({row['load_from']:.1f} to {row['load_to']:.1f} attempted transmissions of {max_load:g})"
+        if row["load_from"] != row["load_to"] else f" ({row['load_from']:.1f} attempted transmissions of {max_load:g})")
     said = {
-        BELOW: f"{m}'s curve lies **below** {c}'s (lower error at equal load, CIs apart at {row['n_below']})",
-        NOT_BELOW: f"{m}'s curve does **not** lie below {c}'s (higher error, CIs apart at {row['n_above']})",
-        MIXED: f"{m}'s curve is **below** {c}'s at {row['n_below']} and **above** at {row['n_above']} (mixed)",
-        UNTOLD: f"whether {m}'s curve lies below {c}'s **cannot be told** (the CIs overlap everywhere)",
+        EQUIVALENT: f"**equivalent within ±{row['margin']:g} pp**: {loads}, every difference both 95% CIs "
+                    f"allow is smaller than {row['margin']:g} pp (at most {row['largest_gap']:.2f})",
+        BELOW: f"**{m}'s error is lower**: the 95% CIs are apart at {row['n_below']} of {n} common loads, "
+               f"with {m} below, and nowhere with {m} above ({loads})",
+        NOT_BELOW: f"**{m}'s error is higher**: the 95% CIs are apart at {row['n_above']} of {n} common loads, "
+                   f"with {m} above, and nowhere with {m} below ({loads})",
+        MIXED: f"**mixed**: {m}'s error is lower at {row['n_below']} and higher at {row['n_above']} of {n} common "
+               f"loads ({loads})",
+        UNTOLD: f"**cannot be told apart**: the 95% CIs overlap {loads}",
     }[row["statement"]]
-    return f"- {reading}: {said}; {where}; mean difference {row['difference']:.3g} pp (control minus {m})."
+    average = (f"on average {c}'s error is {abs(row['difference']):.2f} pp "
+               f"{'higher' if row['difference'] > 0 else 'lower'} than {m}'s"
+               if row["difference"] != 0 else f"on average the two errors are equal")
+    seeds = (f"; about {mg.reach_text(row['seeds_needed'])} seeds would decide it"
+             if math.isfinite(row["seeds_needed"]) or math.isinf(row["seeds_needed"]) else "")
+    return f"- {m} against {c}, {reading}: {said}; {average}{seeds}."
 
 
-def control_text(table: pd.DataFrame, max_load: float) -> str:
-    """Every comparison of ``comparisons`` in words (Markdown list)."""
-    found = comparisons(table)
+def control_text(found: pd.DataFrame, max_load: float) -> str:
+    """Every comparison of a ``comparisons`` frame in words (Markdown list)."""
     if found.empty:
         return "No control curve to compare with.\n"
     return "\n".join(statement_text(r, max_load) for r in found.to_dict("records")) + "\n"
 
 
-def frontier_claims(point: str, table: pd.DataFrame) -> pd.DataFrame:
-    """The claim "beats distance-only at equal load" of every utility method, per RMSE reading
-    (claims.csv's ``COLUMNS``; no paper value; claim ids as claims.py's: ``_mean`` for the
-    mean reading). Verdict: direction holds where the method's
-    curve is below distance's, contradicted where not below, inconclusive where mixed or
-    untold, not evaluable without a common load. estimate / ci_low / ci_high are ``compare``'s
-    difference / difference_low / difference_high (pp)."""
+def frontier_claims(point: str, found: pd.DataFrame) -> pd.DataFrame:
+    """The claim "beats distance-only at equal load" of every utility method, per RMSE reading,
+    from a ``comparisons`` frame (claims.csv's ``COLUMNS``; no paper value; claim ids with
+    claims.py's reading suffixes). Verdict: direction holds where the method's error is
+    lower (below), contradicted where higher (not below), negligible where equivalent within
+    ± its margin, inconclusive where mixed or untold, not evaluable without a common load.
+    estimate / ci_low / ci_high are ``compare``'s difference / difference_low /
+    difference_high (pp; the interval is a mean of CI gaps, wider than a 95% CI of the
+    difference)."""
     rows = []
-    for r in comparisons(table).to_dict("records"):
+    for r in found.to_dict("records"):
         if r["control"] != "distance":
             continue
         reading = READING_NAMES.get(r["error"], r["error"])
-        suffix = "" if reading == "median" else f"_{reading}"  # as claims.Reading's suffixes
+        level = VERDICT_OF[r["statement"]] if r["n_loads"] else NOT_EVALUABLE
         rows.append({
-            "point": point, "claim": f"{CLAIM}_{r['method']}{suffix}", "parent": CLAIM,
+            "point": point, "claim": f"{CLAIM}_{r['method']}{READING_SUFFIX[reading]}", "parent": CLAIM,
             "description": f"{_name(r['method'])} beats distance-only at equal load ({READINGS[r['error']]})",
             "reading": reading, "unit": "pct", "paper_value": math.nan,
-            "estimate": commit(r["difference"], "pct"), "ci_low": commit(r["difference_low"], "pct"),
-            "ci_high": commit(r["difference_high"], "pct"), "p": math.nan, "p_holm": math.nan,
-            "verdict": VERDICT_OF[r["statement"]] if r["n_loads"] else NOT_EVALUABLE,
-            "direction_only_verdict": None,
+            "estimate": r["difference"], "ci_low": r["difference_low"], "ci_high": r["difference_high"],
+            "p": math.nan, "p_holm": math.nan, "verdict": level, "direction_only_verdict": None,
+            "side": 1, "strict": True, "margin": r["margin"],
+            "bearing": bearing(level, 1, True), "n_seeds": r["n_seeds"],
+            "seeds_needed": r["seeds_needed"] if level == INCONCLUSIVE else math.nan,
         })
     return pd.DataFrame(rows, columns=CLAIM_COLUMNS)

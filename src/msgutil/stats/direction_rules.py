@@ -11,7 +11,7 @@ import math
 import pandas as pd
 
 from msgutil.stats import analysis
-from msgutil.stats.analysis import TABLE_COLUMNS, format_number
+from msgutil.stats.analysis import CI_COLUMNS, format_number
 
 NOT_EVALUABLE = "not evaluable"  # a claim whose inputs are missing or undefined, on either scale
 SUPPORTED, PARTLY, NOT_SUPPORTED = "supported", "partly", "not supported"
@@ -177,10 +177,11 @@ def reported_table(reported: dict) -> pd.DataFrame:
     """The paper's Table I from ``reported["table_one"]``, shaped like ``table_one`` output.
 
     The text's mean RMSE reading carries the table's numbers (the paper prints one number
-    per method; the text calls Action's a mean); the share of changed pairs is not given.
+    per method; the text calls Action's a mean); the share of changed pairs and the added
+    field-error entries are not given (NaN).
     """
     rows = reported["table_one"]
-    frame = pd.DataFrame.from_dict(rows, orient="index", dtype=float).reindex(columns=TABLE_COLUMNS)
+    frame = pd.DataFrame.from_dict(rows, orient="index", dtype=float).reindex(columns=CI_COLUMNS)
     frame[analysis.RMSE_READINGS["mean"]] = frame[analysis.RMSE_READINGS["median"]]
     frame.index.name = "method"
     return frame

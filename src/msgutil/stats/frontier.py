@@ -3,8 +3,9 @@
 The threshold T of each utility method is swept over percentiles of the utilities
 observed on the calibration runs; each (method, percentile) is simulated on every
 quantile set and evaluation seed without handshake. A frontier row gives the mean
-attempted transmissions (the network load) and the median over (set, seed) pairs of
-the RMSE change against Always, each with a 95% CI from the cluster bootstrap over
+attempted transmissions (the network load) and the error change against Always under
+every RMSE reading (``analysis.RMSE_READINGS``: the median of the paired changes and the
+change of the mean, of the quantile RMSE and of the added field RMSE), each with a 95% CI from the cluster bootstrap over
 seeds (``msgutil.stats.inference``). Always and Never are the frontier's end points.
 """
 
@@ -17,7 +18,7 @@ from msgutil.numerics import commit_columns
 from msgutil.sim.controls import CONTROL_NAMES, family
 from msgutil.sim.utility import threshold_for
 from msgutil.stats import inference
-from msgutil.stats.analysis import DISPLAY_NAMES, method_order, no_handshake, rmse_pairs
+from msgutil.stats.analysis import DISPLAY_NAMES, READING_PARTS, method_order, no_handshake, rmse_pairs
 
 ENDPOINTS = ("always", "never")
 COLUMNS = [
@@ -33,12 +34,20 @@ COLUMNS = [
     "rmse_mean_change_pct",
     "rmse_mean_change_ci_low",
     "rmse_mean_change_ci_high",
+    "field_rmse_change_pct",
+    "field_rmse_change_ci_low",
+    "field_rmse_change_ci_high",
+    "field_rmse_mean_change_pct",
+    "field_rmse_mean_change_ci_low",
+    "field_rmse_mean_change_ci_high",
     "n_cells",
 ]
 # reading (analysis.RMSE_READINGS) -> its error column and CI columns
 ERROR_COLUMNS = {
     "median": ("rmse_change_pct", "rmse_change_ci_low", "rmse_change_ci_high"),
     "mean": ("rmse_mean_change_pct", "rmse_mean_change_ci_low", "rmse_mean_change_ci_high"),
+    "field_median": ("field_rmse_change_pct", "field_rmse_change_ci_low", "field_rmse_change_ci_high"),
+    "field_mean": ("field_rmse_mean_change_pct", "field_rmse_mean_change_ci_low", "field_rmse_mean_change_ci_high"),
 }
 LOAD_GRID_POINTS = 101  # loads at which two methods are compared (dominance)
 
@@ -53,12 +62,13 @@ def _row(method: str, own: pd.DataFrame, always: pd.DataFrame, boot: inference.S
         "attempted_mean": load,
         **dict(zip(("attempted_ci_low", "attempted_ci_high"), inference.percentile_ci(load, load_draws))),
     }
-    pairs = None if method == "always" else rmse_pairs(pd.concat([own, always]))
+    both = pd.concat([own, always])
     for reading, (column, low, high) in ERROR_COLUMNS.items():
-        if pairs is None:  # Always against itself: no change
+        metric, statistic = READING_PARTS[reading]
+        if method == "always":  # Always against itself: no change
             error, error_draws = 0.0, np.zeros(len(boot.draws))
         else:
-            error, error_draws = inference.rmse_change(pairs, reading, boot)
+            error, error_draws = inference.rmse_change(rmse_pairs(both, metric), statistic, boot)
         row |= {column: error, **dict(zip((low, high), inference.percentile_ci(error, error_draws)))}
     return row | {"n_cells": len(own)}
 

@@ -31,10 +31,11 @@ import scipy.stats
 from statsmodels.stats.multitest import multipletests
 
 from msgutil.stats.analysis import (
+    CI_COLUMNS,
     DISPLAY_NAMES,
     METHODS,
+    READING_PARTS,
     RMSE_READINGS,
-    TABLE_COLUMNS,
     changed_share_pct,
     handshake_wilcoxon,
     mean_change_pct,
@@ -62,6 +63,8 @@ ENTRY_LABELS = {
     "rmse_median_increase_pct": "Median RMSE increase (%)",
     "rmse_mean_increase_pct": "Mean RMSE increase (%)",
     "rmse_changed_share_pct": "Pairs with RMSE changed (%)",
+    "field_rmse_median_increase_pct": "Median field-RMSE increase (%, added reading)",
+    "field_rmse_mean_increase_pct": "Mean field-RMSE increase (%, added reading)",
 }
 
 
@@ -181,9 +184,9 @@ def holm(p_values) -> np.ndarray:
 
 @dataclass(frozen=True)
 class TableReplicates:
-    """Table I on the original seeds and on every resample.
+    """Table I and the added field-error entries on the original seeds and on every resample.
 
-    ``estimate``: ``analysis.table_one`` shape (display-name index, ``TABLE_COLUMNS``);
+    ``estimate``: ``analysis.table_one`` rows (display-name index), columns ``CI_COLUMNS``;
     ``replicates``: (B, n_methods, n_columns) in the same order.
     """
 
@@ -194,7 +197,7 @@ class TableReplicates:
         """(estimate, (B,) replicates) of one entry; NaN if the method (display name) is absent."""
         if method not in self.estimate.index:
             return np.nan, np.full(len(self.replicates), np.nan)
-        i, j = self.estimate.index.get_loc(method), TABLE_COLUMNS.index(column)
+        i, j = self.estimate.index.get_loc(method), CI_COLUMNS.index(column)
         return float(self.estimate.iloc[i, j]), self.replicates[:, i, j]
 
 
@@ -202,11 +205,11 @@ def _nanstd1(x, axis):
     return np.nanstd(x, axis=axis, ddof=1)
 
 
-def rmse_change(pairs: pd.DataFrame, reading: str, boot: SeedBootstrap) -> tuple[float, np.ndarray]:
-    """(estimate, (B,) replicates) of the RMSE change of one method's ``pairs``
-    (``analysis.rmse_pairs``) under ``reading``: "median" of the paired % changes, or "mean",
-    the % change of the mean RMSE over the same pairs."""
-    if reading == "median":
+def rmse_change(pairs: pd.DataFrame, statistic: str, boot: SeedBootstrap) -> tuple[float, np.ndarray]:
+    """(estimate, (B,) replicates) of the error change of one method's ``pairs``
+    (``analysis.rmse_pairs``) under ``statistic``: "median" of the paired % changes, or "mean",
+    the % change of the mean error over the same pairs."""
+    if statistic == "median":
         return reduce_resampled(seed_matrix(pairs, "pct_change", ["quantile_set"], boot.seeds), boot, np.nanmedian)
     value, always = (seed_matrix(pairs, c, ["quantile_set"], boot.seeds) for c in ("value", "always"))
     return reduce_resampled(np.hstack([value, always]), boot, _mean_change_of_halves(value.shape[1]))
@@ -224,17 +227,18 @@ def _mean_change_of_halves(m: int):
 
 
 def table_one_replicates(cells: pd.DataFrame, boot: SeedBootstrap) -> TableReplicates:
-    """Every Table I entry (as ``analysis.table_one``) on the original seeds and each resample."""
+    """Every Table I entry (as ``analysis.table_one``) and the field-error entries on the original
+    seeds and each resample."""
     base = no_handshake(cells)
     order = method_order(base["method"])
-    estimate = np.full((len(order), len(TABLE_COLUMNS)), np.nan)
-    replicates = np.full((len(boot.draws), len(order), len(TABLE_COLUMNS)), np.nan)
+    estimate = np.full((len(order), len(CI_COLUMNS)), np.nan)
+    replicates = np.full((len(boot.draws), len(order), len(CI_COLUMNS)), np.nan)
 
     def put(i, column, result):
-        j = TABLE_COLUMNS.index(column)
+        j = CI_COLUMNS.index(column)
         estimate[i, j], replicates[:, i, j] = result
 
-    rmse = rmse_pairs(base)
+    errors = {metric: rmse_pairs(base, metric) for metric, _ in READING_PARTS.values()}
     count_changes = {
         "attempted_median_decrease_pct": percent_change_vs_always(base, "attempted", decrease=True),
         "successful_median_decrease_pct": percent_change_vs_always(base, "successful", decrease=True),
@@ -250,13 +254,14 @@ def table_one_replicates(cells: pd.DataFrame, boot: SeedBootstrap) -> TableRepli
         for column, pairs in count_changes.items():
             matrix = seed_matrix(pairs[pairs["method"] == method], "pct_change", ["quantile_set"], boot.seeds)
             put(i, column, reduce_resampled(matrix, boot, np.nanmedian))
-        own = rmse[rmse["method"] == method]
         for reading, column in RMSE_READINGS.items():
-            put(i, column, rmse_change(own, reading, boot))
+            metric, statistic = READING_PARTS[reading]
+            put(i, column, rmse_change(errors[metric][errors[metric]["method"] == method], statistic, boot))
+        own = errors["rmse"][errors["rmse"]["method"] == method]
         changed = seed_matrix(own, "pct_change", ["quantile_set"], boot.seeds)
         put(i, "rmse_changed_share_pct", reduce_resampled(changed, boot, changed_share_pct))
     index = pd.Index([DISPLAY_NAMES.get(m, m) for m in order], name="method")
-    return TableReplicates(pd.DataFrame(estimate, index=index, columns=TABLE_COLUMNS), replicates)
+    return TableReplicates(pd.DataFrame(estimate, index=index, columns=CI_COLUMNS), replicates)
 
 
 def entry_unit(column: str) -> str:
@@ -265,9 +270,10 @@ def entry_unit(column: str) -> str:
 
 
 def table_one_ci(cells: pd.DataFrame, n_resamples: int = N_RESAMPLES, seed: int = 0) -> pd.DataFrame:
-    """Table I with 95% seed-bootstrap CIs, one row per (method, entry).
+    """Table I with 95% seed-bootstrap CIs, one row per (method, entry), then the added
+    field-error entries.
 
-    Columns ``method`` (display name, paper order), ``entry`` (``TABLE_COLUMNS``
+    Columns ``method`` (display name, paper order), ``entry`` (``CI_COLUMNS``
     order), ``estimate`` (= ``analysis.table_one``), ``ci_low``, ``ci_high``, each at
     its entry's committed resolution (``entry_unit``); NaN where the entry is
     undefined (Always's changes).
@@ -275,7 +281,7 @@ def table_one_ci(cells: pd.DataFrame, n_resamples: int = N_RESAMPLES, seed: int 
     reps = table_one_replicates(cells, seed_bootstrap(cells["seed"], n_resamples, seed))
     rows = []
     for method in reps.estimate.index:
-        for column in TABLE_COLUMNS:
+        for column in CI_COLUMNS:
             value, draws = reps.entry(method, column)
             rows.append((method, column, value, *percentile_ci(value, draws)))
     frame = pd.DataFrame(rows, columns=["method", "entry", "estimate", "ci_low", "ci_high"])
@@ -301,11 +307,11 @@ def format_ci(value: float, low: float, high: float, undefined: str = "--") -> s
 
 def table_ci_markdown(table_ci: pd.DataFrame) -> str:
     """``table_one_ci`` output as a Markdown table, each entry "value [lo, hi]" ("--" if undefined)."""
-    header = ["Method", *(ENTRY_LABELS[c] for c in TABLE_COLUMNS)]
-    lines = ["| " + " | ".join(header) + " |", "|" + "|".join([":---"] + ["---:"] * len(TABLE_COLUMNS)) + "|"]
+    header = ["Method", *(ENTRY_LABELS[c] for c in CI_COLUMNS)]
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join([":---"] + ["---:"] * len(CI_COLUMNS)) + "|"]
     for method, rows in table_ci.groupby("method", sort=False):
         by_entry = rows.set_index("entry")
-        cells = [format_ci(*by_entry.loc[c, ["estimate", "ci_low", "ci_high"]]) for c in TABLE_COLUMNS]
+        cells = [format_ci(*by_entry.loc[c, ["estimate", "ci_low", "ci_high"]]) for c in CI_COLUMNS]
         lines.append("| " + " | ".join([str(method), *cells]) + " |")
     return "\n".join(lines) + "\n"
 
