@@ -25,11 +25,15 @@ __all__ = ["__version__", "build_field", "collect_cells", "load_config", "run_on
 
 def load_config(*paths, overrides: dict | None = None) -> dict:
     """config/config.yaml (when no path is given) or the merged ``paths``, with ``overrides``
-    merged on top, validated (ConfigError names a bad key)."""
+    merged on top, validated (ConfigError names a bad key); each user's method of
+    experiment.custom_methods is tried on a small synthetic step (``msgutil.sim.probe``)."""
     from msgutil import config
+    from msgutil.sim.probe import check_methods
 
     loaded = config.load(*(paths or (config.DEFAULT_CONFIG,)))  # files merged raw, then validated
-    return config.validate(config.deep_merge(loaded, overrides or {})) if overrides else loaded
+    loaded = config.validate(config.deep_merge(loaded, overrides or {})) if overrides else loaded
+    check_methods(loaded)
+    return loaded
 
 
 def build_field(config: dict, raster=None, workdir=None):
@@ -62,7 +66,7 @@ def run_one_mission(config: dict, field, method: str, seed: int, quantile_set: s
 
     quantile_set = quantile_set or next(iter(config["experiment"]["quantile_sets"]))
     if threshold is None:
-        threshold = threshold_for(method, {})
+        threshold = threshold_for(method, {}, config["experiment"]["custom_methods"])
     cell = Cell(method, quantile_set, int(seed), bool(handshake))
     return run_mission_for(config, field, hyper or hyper_from_config(config), threshold, cell)
 

@@ -14,6 +14,7 @@ from msgutil.experiment import cells as experiment
 from msgutil.data.field import Field
 from msgutil.config import DEFAULT_CONFIG, OUTPUT_FILES, output_path
 from msgutil.sim.controls import random_probability
+from msgutil.sim.probe import check_methods
 from msgutil.sim.utility import get_utility, threshold_for
 
 
@@ -27,15 +28,16 @@ def _hyper(args, config):
 
 
 def _threshold(args, config):
+    custom = config["experiment"]["custom_methods"]
     if args.threshold is not None:
         return args.threshold
     if args.method in ("always", "never") or random_probability(args.method) is not None:
         return threshold_for(args.method, {})
     path = args.thresholds or output_path(config, "thresholds")
     if Path(path).exists():
-        return threshold_for(args.method, experiment.read_thresholds(path, args.quantiles))
+        return threshold_for(args.method, experiment.read_thresholds(path, args.quantiles), custom)
     if config["thresholds"]["source"] == "fixed":
-        return threshold_for(args.method, config["thresholds"])
+        return threshold_for(args.method, config["thresholds"], custom)
     raise SystemExit(
         f"error: {path} not found; run `snakemake --cores 2 {path}`, "
         "pass --threshold, or set thresholds.source: fixed"
@@ -45,6 +47,7 @@ def _threshold(args, config):
 def simulate(args) -> int:
     """Run one cell and write <out>/<stem>.json and .steps.csv."""
     config = config_mod.load(*(args.config or [DEFAULT_CONFIG]))
+    check_methods(config)  # a ConfigError is main's "error: ..."
     sets = config["experiment"]["quantile_sets"]
     if args.quantiles not in sets:
         raise SystemExit(f"error: unknown quantile set {args.quantiles!r}; valid: {', '.join(sets)}")

@@ -10,6 +10,9 @@ from __future__ import annotations
 import copy
 import functools
 import importlib
+import sys
+import time
+import warnings
 from importlib import resources
 from pathlib import Path
 
@@ -198,6 +201,7 @@ def import_object(spec: str):
 
 # The simulator's paper utilities and controls (this layer may not import it; test_controls checks)
 BUILTIN_METHODS = ("action", "always", "distance", "ego_reward", "never", "random", "reward")
+SLOW_IMPORT_S = 1.0  # a user's module that takes longer to import is reported (a warning)
 
 
 def _check_custom_methods(exp: dict) -> None:
@@ -206,10 +210,15 @@ def _check_custom_methods(exp: dict) -> None:
         key = f"config key experiment.custom_methods.{name}"
         if name in BUILTIN_METHODS or name.startswith("random_p"):
             raise ConfigError(f"{key}: the name is taken by a built-in method ({', '.join(BUILTIN_METHODS)}, random_p<..>)")
+        fresh, start = spec.partition(":")[0] not in sys.modules, time.perf_counter()
         try:
             obj = import_object(spec)
         except ImportError as err:
             raise ConfigError(f"{key}: {err}; is its module on PYTHONPATH?") from None
+        took = time.perf_counter() - start
+        if fresh and took > SLOW_IMPORT_S:
+            warnings.warn(f"{key}: importing {spec!r} took {took:.1f} s; the workflow imports it when it reads "
+                          "the configuration and again in every calibration and cell job", stacklevel=2)
         if not callable(obj):
             raise ConfigError(f"{key}: {spec!r} is not callable (a function or a class)")
 

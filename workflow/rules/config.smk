@@ -27,6 +27,7 @@ from msgutil.config import (
     subset,
     validate,
 )
+from msgutil.sim.probe import check_methods
 
 try:
     _validated = validate(config)
@@ -86,6 +87,12 @@ TEAM_CANDIDATE_ROOTS = {
 }
 TEAM_MATCHED_ROOT = f"{STUDY_DIR}/{TEAM_MATCHED}"
 TEAM_CHOICE = f"{STUDY_DIR}/match_team/choice.yaml"
+
+# Users' methods are tried on a small synthetic step now, before any job (msgutil.sim.probe).
+try:
+    check_methods(*ROOTS.values())
+except ConfigError as err:
+    raise WorkflowError(f"invalid configuration: {err}")
 
 
 def _command_line():

@@ -17,6 +17,7 @@ from scipy.linalg.lapack import dpotri
 
 from msgutil.data.field import Field
 from msgutil.numerics import snap
+from msgutil.sim.controls import MethodError
 from msgutil.sim.gp import Hyper, Lattice
 from msgutil.sim.mission import MissionSpec, grid_of, run_mission
 from msgutil.sim.streams import stream
@@ -190,8 +191,12 @@ def calibration_utilities(
     for set_name, quantiles in quantile_sets.items():
         per_name = {name: [] for name in names}
         for seed in seeds:
-            result = run_mission(field, hyper, spec, "always", quantiles, seed, record=names,
-                                 custom_methods=custom_methods)
+            try:
+                result = run_mission(field, hyper, spec, "always", quantiles, seed, record=names,
+                                     custom_methods=custom_methods)
+            except MethodError as err:
+                where = f"calibration mission (Always, quantile set {set_name}, calibration seed {seed})"
+                raise MethodError(f"{where}: {err}") from err.__cause__
             for name in names:
                 per_name[name].append(step_utilities(result.steps, statistic, name))
         observed[set_name] = {name: np.concatenate(parts) for name, parts in per_name.items()}

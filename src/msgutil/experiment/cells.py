@@ -17,7 +17,7 @@ from msgutil.experiment import sharing
 from msgutil.files import atomic_path, read_yaml, write_json
 from msgutil.sim.gp import Hyper, NumericalError
 from msgutil.sim.mission import MissionResult, MissionSpec, run_mission
-from msgutil.sim.controls import random_name
+from msgutil.sim.controls import MethodError, random_name
 from msgutil.sim.utility import THRESHOLD_METHODS, THRESHOLD_NAMES, threshold_for
 
 CELL_KEYS = ["method", "quantile_set", "seed", "handshake"]
@@ -125,6 +125,8 @@ def run_mission_for(config: dict, field: Field, hyper: Hyper, threshold: float, 
                              custom_methods=config["experiment"].get("custom_methods"), keep_state=keep_state)
     except NumericalError as err:
         raise NumericalError(f"cell {cell.stem}: {err}") from None
+    except MethodError as err:
+        raise MethodError(f"cell {cell.stem}: {err}") from err.__cause__
     result.summary["quantile_set"] = cell.quantile_set
     return result
 

@@ -21,10 +21,20 @@ Controls (docs/interpretations.md, "Controls"):
   T = 1 - p, so a message is sent with probability p (never at p = 0, always at p = 1).
 
 A user's method is named in config (``experiment.custom_methods: {short: module:attr}``);
-``load_method`` imports it (a class is instantiated with no arguments).
+``load_method`` imports it (a class is instantiated with no arguments) and ``UserMethod``
+is what the simulator calls: every u^j it returns is checked (a number, not NaN, not
+negative; ``inf`` means "send"), and a bad value or an exception raises ``MethodError``
+naming the method. ``source_hash`` is the hash of the code it runs, which the workflow
+passes to the rules that call it, so that an edit reruns them.
 """
 
 from __future__ import annotations
+
+import hashlib
+import importlib.util
+import inspect
+import math
+import numbers
 
 from msgutil.config import import_object
 from msgutil.sim.streams import stream
@@ -78,6 +88,67 @@ def load_method(spec: str):
     """The method a ``module:attr`` spec names; a class is instantiated with no arguments."""
     obj = import_object(spec)
     return obj() if isinstance(obj, type) else obj
+
+
+class MethodError(RuntimeError):
+    """A user's method raised, or returned something that is no utility; the message names
+    the method (``experiment.custom_methods.<name>`` and its spec), and the mission adds the
+    cell, step and robot. An exception the method raised is the ``__cause__``."""
+
+
+class UserMethod:
+    """The user's method ``spec`` named ``name`` in experiment.custom_methods, as the
+    simulator calls it: the same declarations (``reads_beliefs``, ``reads_quantiles``,
+    ``weighted``), and each u^j checked (``check_value``) and returned as a float."""
+
+    def __init__(self, name: str, spec: str):
+        self.name, self.spec = name, spec
+        self.method = load_method(spec)
+        self.reads_beliefs = reads_beliefs(self.method)
+        self.reads_quantiles = reads_quantiles(self.method)
+        self.weighted = weighted(self.method)
+
+    @property
+    def label(self) -> str:
+        return f"experiment.custom_methods.{self.name} ({self.spec})"
+
+    def __call__(self, ctx, msg, own_before, mate) -> float:
+        try:
+            value = self.method(ctx, msg, own_before, mate)
+        except Exception as err:
+            raise MethodError(f"{self.label} raised {type(err).__name__}: {err}") from err
+        return check_value(value, self.label)
+
+
+def check_value(value, label: str) -> float:
+    """``value`` as a float if it is a utility (a real number >= 0, inf included), else
+    MethodError naming ``label`` and what it returned."""
+    rule = 'a utility is a float >= 0 (inf means "send")'
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise MethodError(f"{label} returned {value!r} (a {type(value).__name__}), not a number; {rule}")
+    value = float(value)
+    if math.isnan(value):
+        raise MethodError(f"{label} returned NaN, which is no utility; {rule}")
+    if value < 0:
+        raise MethodError(f"{label} returned {value!r}, a negative utility; {rule}")
+    return value
+
+
+def source_hash(spec: str) -> str:
+    """SHA-256 of the source files of a ``module:attr`` spec: its module's file and, if the
+    object is defined elsewhere, that file too (edits to modules they import are not seen)."""
+    module = spec.partition(":")[0]
+    files = {importlib.util.find_spec(module).origin}
+    obj = import_object(spec)
+    try:
+        files.add(inspect.getsourcefile(obj if inspect.isfunction(obj) or inspect.isclass(obj) else type(obj)))
+    except TypeError:  # a built-in or C extension has no source file
+        pass
+    digest = hashlib.sha256()
+    for path in sorted(f for f in files if f):
+        with open(path, "rb") as fh:
+            digest.update(fh.read())
+    return digest.hexdigest()
 
 
 def reads_beliefs(method) -> bool:

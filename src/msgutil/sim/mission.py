@@ -17,7 +17,7 @@ import numpy as np
 
 from msgutil.data.field import Field
 from msgutil.sim.gp import Hyper, Lattice, LatticeGP, NumericalError
-from msgutil.sim.controls import weighted
+from msgutil.sim.controls import MethodError, weighted
 from msgutil.sim.network import delivered, p_estimated
 from msgutil.sim.objective import Objective
 from msgutil.sim.planner import Grid, plan
@@ -187,7 +187,7 @@ def run_mission(
         lookup = utilities.__getitem__
     utility = lookup(method)
     if threshold is None:
-        threshold = threshold_for(method, {})
+        threshold = threshold_for(method, {}, custom_methods or ())
     recorded = {name: lookup(name) for name in record}
     lattice = Lattice(field.x_m, field.y_m, hyper)
     grid = grid_of(field, spec.distance_unit)
@@ -260,6 +260,8 @@ def run_mission(
     except NumericalError as err:
         step = f"step {t} (robot {i})" if len(steps) < n * spec.budget else "final estimate"
         raise NumericalError(f"{where}, {step}: {err}") from None
+    except MethodError as err:  # a user's method (controls.UserMethod): keep what it raised as the cause
+        raise MethodError(f"{where}, step {t} (robot {i}): {err}") from err.__cause__
     summary = {
         "method": method,
         "quantiles": [float(q) for q in quantiles],

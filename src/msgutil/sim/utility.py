@@ -161,7 +161,8 @@ THRESHOLD_METHODS = tuple(sorted(THRESHOLD_OF))
 
 def get_utility(name: str, custom: dict | None = None):
     """The method registered under a config name: a paper utility, a control (``distance``,
-    ``random_p<100 p>``) or a user's method of ``custom`` ({name: 'module:attr'})."""
+    ``random_p<100 p>``) or a user's method of ``custom`` ({name: 'module:attr'}), whose
+    every value is checked (``controls.UserMethod``)."""
     if name in UTILITIES:
         return UTILITIES[name]
     if name in controls.CONTROLS:
@@ -169,15 +170,17 @@ def get_utility(name: str, custom: dict | None = None):
     if controls.random_probability(name) is not None:
         return controls.random_draw
     if custom and name in custom:
-        return controls.load_method(custom[name])
+        return controls.UserMethod(name, custom[name])
     valid = ", ".join([*sorted(UTILITIES), *controls.CONTROLS, "random_p<100 p>", *(custom or {})])
     raise ValueError(f"unknown utility {name!r}; valid names: {valid}")
 
 
-def threshold_for(method: str, thresholds: dict) -> float:
+def threshold_for(method: str, thresholds: dict, custom=()) -> float:
     """T for a method: its own thresholds[method] if given (e.g. 'action', or a control's or
     user's method), else T_rw or T_ego from thresholds {'reward', 'ego_reward'}; 0 for
-    Always, inf for Never, 1 - p for random_p<100 p> (``msgutil.sim.controls``)."""
+    Always, inf for Never, 1 - p for random_p<100 p> (``msgutil.sim.controls``).
+    ``custom``: the names of users' methods (experiment.custom_methods), each of which
+    needs its own threshold."""
     if method == "always":
         return 0.0
     if method == "never":
@@ -187,7 +190,8 @@ def threshold_for(method: str, thresholds: dict) -> float:
         return round(1.0 - p, 12)
     own = UTILITIES[method].__name__ if method in UTILITIES else method
     name = own if own in thresholds else THRESHOLD_OF.get(own, own)
-    if name not in thresholds and method not in UTILITIES and method not in controls.CONTROLS:
+    known = method in UTILITIES or method in controls.CONTROLS or method in custom
+    if name not in thresholds and not known:
         valid = ", ".join([*sorted(UTILITIES), *controls.CONTROLS, "random_p<100 p>"])
         raise ValueError(f"unknown utility {method!r}; valid names: {valid}, or a user's method with its own threshold")
     if name not in thresholds:
