@@ -1,6 +1,7 @@
 """Every figure writes a non-empty PDF and PNG, reproducibly, and depends on its data."""
 
 import types
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -92,3 +93,29 @@ def test_handshake_marks_significance(frames, tmp_path):
     _, star = plots.handshake(cells, {**stats, "significant_at_0.05": True}, tmp_path / "star")
     _, ns = plots.handshake(cells, {**stats, "significant_at_0.05": False}, tmp_path / "ns")
     assert star.read_bytes() != ns.read_bytes()
+
+
+COMMITTED_FRONTIERS = sorted((Path(__file__).resolve().parents[1] / "results/study").glob("*/tables/frontier.csv"))
+
+
+@pytest.mark.parametrize("table", COMMITTED_FRONTIERS, ids=lambda p: p.parts[-3])
+def test_the_committed_frontier_figures_are_what_the_code_draws(table, tmp_path):
+    """The styles of users' methods leave the paper's and the controls' curves as they were."""
+    _, png = plots.frontier(pd.read_csv(table), tmp_path / "frontier")
+    assert png.read_bytes() == (table.parents[1] / "figures/frontier.png").read_bytes()
+
+
+def test_every_frontier_curve_has_its_own_style_and_a_users_never_a_controls():
+    methods = ["action", "reward", "ego_reward", "always", "never", "distance", "random"]
+    users = ["closeness", "novelty", "mine"]
+    styles = {m: plots.frontier_style(m, m not in ("always", "never"), users) for m in methods + users}
+    pairs = [(s["color"], s["marker"]) for s in styles.values()]
+    assert len(set(pairs)) == len(pairs)  # colour and marker together tell every curve apart
+    controls = [styles[m] for m in ("distance", "random")]
+    assert all(s["ls"] == "--" for s in controls)
+    for user in users:
+        style = styles[user]
+        assert style["ls"] == "-"
+        assert style["color"] not in {s["color"] for m, s in styles.items() if m != user}
+        assert style["marker"] not in {"o", "s"}  # the paper's methods' and controls' markers
+    assert len(set(plots.USER_COLOURS) | set(plots.METHOD_COLOURS.values())) == 10  # the palette's ten

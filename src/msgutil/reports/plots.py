@@ -314,10 +314,28 @@ FRONTIER_LABELS = {  # RMSE reading (stats.frontier.ERROR_COLUMNS) -> its axis l
 }
 
 
+# Users' methods on the frontier: the colour-blind palette's colours that no paper method
+# uses and markers that no other curve uses, solid (the controls are grey and dashed).
+USER_COLOURS = ("#de8f05", "#56b4e9", "#ca9161", "#fbafe4", "#ece133")
+USER_MARKERS = ("D", "^", "v", "P", "X", "*")
+
+
+def frontier_style(method: str, swept: bool, users: list[str]) -> dict:
+    """{color, marker, ls} of a method's frontier curve: the paper's methods in their
+    colours with circles (squares for the unswept Always and Never), the controls grey and
+    dashed, and users' methods (``users``, in legend order) each a colour of USER_COLOURS
+    and a marker of USER_MARKERS, solid."""
+    if method in users:
+        i = users.index(method)
+        return {"color": USER_COLOURS[i % len(USER_COLOURS)], "marker": USER_MARKERS[i % len(USER_MARKERS)], "ls": "-"}
+    return {"color": _colour(method), "marker": "o" if swept else "s", "ls": "--" if method in CONTROL_GREYS else "-"}
+
+
 def frontier(table: pd.DataFrame, stem) -> tuple[Path, Path]:
     """Attempted load (x) against the RMSE change vs Always (y), one panel per RMSE reading:
     one line per swept method through its percentiles with 95% CI bars on both axes, Always
-    and Never as points."""
+    and Never as points (``frontier_style``)."""
+    users = [m for m in method_order(table["method"]) if m not in METHOD_COLOURS and m not in CONTROL_GREYS]
     with matplotlib.rc_context(STYLE):
         fig = _figure(figsize=(11.0, 4.4))
         for ax, (reading, (column, low, high)) in zip(fig.subplots(1, 2), ERROR_COLUMNS.items()):
@@ -327,12 +345,11 @@ def frontier(table: pd.DataFrame, stem) -> tuple[Path, Path]:
                 xerr = [x - rows["attempted_ci_low"], rows["attempted_ci_high"] - x]
                 yerr = [y - rows[low], rows[high] - y]
                 swept = rows["percentile"].notna().any()
-                style = {"ls": "--" if method in CONTROL_GREYS else "-"}
-                ax.errorbar(x, y, xerr=xerr, yerr=yerr, color=_colour(method), marker="o" if swept else "s", **style,
-                            ms=4 if swept else 7, lw=1.5 if swept else 0, elinewidth=0.8, capsize=2,
-                            label=DISPLAY_NAMES.get(method, method))
+                style = frontier_style(method, swept, users)
+                ax.errorbar(x, y, xerr=xerr, yerr=yerr, **style, ms=4 if swept else 7, lw=1.5 if swept else 0,
+                            elinewidth=0.8, capsize=2, label=DISPLAY_NAMES.get(method, method))
                 if swept:
-                    ax.fill_between(x, rows[low], rows[high], color=_colour(method), alpha=0.15, lw=0)
+                    ax.fill_between(x, rows[low], rows[high], color=style["color"], alpha=0.15, lw=0)
             ax.axhline(0, color="0.3", lw=0.8)
             ax.set_xlabel("Attempted transmissions per mission (network load)")
             ax.set_ylabel(FRONTIER_LABELS[reading])
