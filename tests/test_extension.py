@@ -2,6 +2,9 @@
 named in config only, through the tiny pipeline and its frontier end to end (docs/extending.md)."""
 
 import os
+import re
+import shutil
+from contextlib import contextmanager
 from pathlib import Path
 
 import pandas as pd
@@ -10,7 +13,7 @@ import yaml
 
 from msgutil.config import ConfigError, validate
 from msgutil.numerics import snap
-from test_pipeline import SMALL, SMALL_OUT, snakemake, workdir
+from test_pipeline import SMALL, SMALL_OUT, planned_jobs, snakemake, workdir
 
 pytestmark = pytest.mark.pipeline
 
@@ -23,19 +26,33 @@ OVERRIDES = {
 }
 
 
-@pytest.fixture(scope="module")
-def extended(tmp_path_factory):
-    cwd = workdir(tmp_path_factory.mktemp("extension"))
-    (cwd / "mine.yaml").write_text(yaml.safe_dump(OVERRIDES))
+CONFIGS = (*SMALL, "config/small_study.yaml", "mine.yaml")
+
+
+@contextmanager
+def user_path(cwd: Path):
+    """PYTHONPATH with the run's copy of the user's module (cwd/user/outside_utility.py)."""
     before = os.environ.get("PYTHONPATH")
-    os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(HERE), before]))  # the user's module
+    os.environ["PYTHONPATH"] = os.pathsep.join(filter(None, [str(cwd / "user"), before]))
     try:
-        snakemake(cwd, "all", "frontier", "--cores", "2", "--quiet", *SMALL, "config/small_study.yaml", "mine.yaml")
+        yield
     finally:
         if before is None:
             del os.environ["PYTHONPATH"]
         else:
             os.environ["PYTHONPATH"] = before
+
+
+@pytest.fixture(scope="module")
+def extended(tmp_path_factory):
+    """The small replication and its frontier with closeness, the user's module a copy of
+    tests/outside_utility.py in cwd/user (so a test may edit it)."""
+    cwd = workdir(tmp_path_factory.mktemp("extension"))
+    (cwd / "mine.yaml").write_text(yaml.safe_dump(OVERRIDES))
+    (cwd / "user").mkdir()
+    shutil.copy(HERE / "outside_utility.py", cwd / "user/outside_utility.py")
+    with user_path(cwd):
+        snakemake(cwd, "all", "frontier", "--cores", "2", "--quiet", *CONFIGS)
     return cwd
 
 
@@ -87,3 +104,31 @@ def test_a_class_is_instantiated_and_its_declarations_read():
         sys.path.remove(str(HERE))
     with pytest.raises(ConfigError, match="is its module on PYTHONPATH"):
         validate({"experiment": {"custom_methods": {"n": "outside_utility_missing:Novelty"}}})
+
+
+def test_an_edit_of_the_users_module_reruns_what_calls_it_and_nothing_else(extended):
+    """Through the hash of the module's source in the params of calibrate and of the cell jobs."""
+    module = extended / "user/outside_utility.py"
+    original = module.read_text()
+    with user_path(extended):
+        unchanged = snakemake(extended, "all", "frontier", "-n", "--cores", "2", *CONFIGS)
+        assert "Nothing to be done" in unchanged.stdout + unchanged.stderr
+        module.write_text(original.replace("return 1.0 / (1.0 + ctx.grid", "return 2.0 / (2.0 + ctx.grid"))
+        try:
+            edited = snakemake(extended, "all", "frontier", "-n", "--cores", "2", *CONFIGS)
+        finally:
+            module.write_text(original)
+        assert "Nothing to be done" in snakemake(extended, "all", "frontier", "-n", "--cores", "2", *CONFIGS).stdout
+    planned = planned_jobs(edited)
+    # closeness runs in the replication, the study points default and team_matched, and the
+    # frontier roots of percentiles 0 and 50 (p100 holds the random control alone)
+    users = {"replication", "default", "team_matched", "default_frontier_p0", "default_frontier_p50"}
+    assert {re.sub(r"^simulate_(.*)_\d+$", r"\1", rule) for rule in planned if rule.startswith("simulate_")} == users
+    assert planned["calibrate"] == 3 and planned["collect"] == 5 and planned["frontier_thresholds"] == 2
+    for rule in ("point_statistics", "table", "stats", "figures", "replication_report", "frontier_table",
+                 "frontier_figure", "environments_report"):
+        assert planned[rule] >= 1, rule  # downstream
+    kept = {"scene", "field", "fit_gp", "match_team", "rulegraph_dot"}  # upstream of it, or without it
+    assert not kept & set(planned)
+    assert "custom_method_sources" in edited.stdout  # the reason: the hash in the params changed
+

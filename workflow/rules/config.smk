@@ -7,6 +7,7 @@
 # {root} names it, ROOTS maps it to that root's validated configuration, and each
 # rule receives the config values it uses through params (so changing a value
 # reruns exactly the rules that read it).
+import functools
 import os
 import re
 import sys
@@ -15,6 +16,7 @@ from snakemake.exceptions import WorkflowError
 
 from msgutil.config import (
     ConfigError,
+    deep_merge,
     MATCHED,
     TEAM_MATCHED,
     frontier_roots,
@@ -27,6 +29,7 @@ from msgutil.config import (
     subset,
     validate,
 )
+from msgutil.sim.controls import source_hash
 from msgutil.sim.probe import check_methods
 
 try:
@@ -178,4 +181,21 @@ RULE_KEYS = {
 
 def params_for(rule_name):
     """A params function: the keys RULE_KEYS[rule_name] of the job's root configuration."""
-    return lambda wildcards: subset(ROOTS[wildcards.root], RULE_KEYS[rule_name])
+    return lambda wildcards: with_sources(
+        subset(ROOTS[wildcards.root], RULE_KEYS[rule_name])
+    )
+
+
+_source_hash = functools.cache(source_hash)
+
+
+def with_sources(params):
+    """A rule's config params plus, when they name users' methods, the hash of each one's
+    source (experiment.custom_method_sources; msgutil.sim.controls.source_hash), so that
+    an edit of a method's module reruns the rules that call it. Params that name no
+    user's method are returned unchanged (the paper's runs plan the same jobs)."""
+    custom = params.get("experiment", {}).get("custom_methods")
+    if not custom:
+        return params
+    sources = {name: _source_hash(spec) for name, spec in custom.items()}
+    return deep_merge(params, {"experiment": {"custom_method_sources": sources}})
