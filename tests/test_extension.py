@@ -132,3 +132,50 @@ def test_an_edit_of_the_users_module_reruns_what_calls_it_and_nothing_else(exten
     assert not kept & set(planned)
     assert "custom_method_sources" in edited.stdout  # the reason: the hash in the params changed
 
+
+CELLS = [  # (root under the run, cell stem): simulated and derived cells of a paper method, a control and closeness
+    (SMALL_OUT, "extrema/action/handshake/seed1"),
+    (SMALL_OUT, "quartiles/closeness/no_handshake/seed0"),
+    (SMALL_OUT, "median_extrema/closeness/no_handshake/seed1"),
+    (f"{STUDY_OUT}/default", "extrema/reward/no_handshake/seed0"),
+    (f"{STUDY_OUT}/default/frontier/p50", "quartiles/closeness/no_handshake/seed1"),
+    (f"{STUDY_OUT}/default/frontier/p50", "extrema/distance/no_handshake/seed0"),
+]
+
+
+@pytest.mark.parametrize(("root", "stem"), CELLS)
+def test_load_run_reproduces_the_pipelines_cell_byte_for_byte(extended, tmp_path, monkeypatch, root, stem):
+    import msgutil
+    from msgutil.experiment.cells import cell_from_stem, hyper_from_config, write_cell
+
+    monkeypatch.syspath_prepend(str(extended / "user"))
+    run = msgutil.load_run(extended / root, *(extended / path for path in CONFIGS if path != "--configfile"))
+    assert run.hyper != hyper_from_config(run.config)  # the pilot fit, not the config's gp.* values
+    cell = cell_from_stem(stem)
+    result = run.run_one_mission(cell.method, cell.seed, cell.quantile_set, cell.handshake)
+    write_cell(result, tmp_path / "cell.json", tmp_path / "cell.steps.csv")
+    assert (tmp_path / "cell.json").read_bytes() == (extended / root / f"cells/{stem}.json").read_bytes()
+    assert (tmp_path / "cell.steps.csv").read_bytes() == (extended / root / f"cells/{stem}.steps.csv").read_bytes()
+    same = msgutil.run_one_mission(run.config, run.field, cell.method, cell.seed, cell.quantile_set, cell.handshake,
+                                   threshold=run.threshold(cell.method, cell.quantile_set), hyper=run.hyper)
+    assert same.summary == result.summary and same.steps == result.steps  # the API's function, by hand
+
+
+def test_load_run_names_what_is_not_a_run(extended, tmp_path):
+    import msgutil
+
+    configs = [extended / path for path in CONFIGS if path != "--configfile"]
+    with pytest.raises(ValueError, match="is not an output root of this configuration"):
+        msgutil.load_run(tmp_path / "elsewhere", *configs[:2])
+    with pytest.raises(FileNotFoundError, match="field.npz not found: .* is not a finished run"):
+        msgutil.load_run(tmp_path / "results/small", *configs[:2])
+
+
+def test_the_api_docs_example_reproduces_a_cell_of_a_finished_run(extended, monkeypatch):
+    from test_api import examples
+
+    block = next(b for b in examples() if "load_run" in b)
+    monkeypatch.chdir(extended)
+    scope: dict = {}
+    exec(compile(block, "docs/api.md", "exec"), scope)
+    assert scope["action"].summary["method"] == "action"

@@ -11,7 +11,10 @@ The public Python API for notebooks (docs/api.md), imported lazily so that
   ``field.raster`` (or the synthetic scene, written under ``workdir``);
 - ``run_one_mission(config, field, method, seed, ...)``: one simulated cell
   (``MissionResult``: ``summary`` and per-step ``steps``);
-- ``collect_cells(root)``: a run's cells (``<root>/cells/**/*.json``) as a DataFrame.
+- ``collect_cells(root)``: a run's cells (``<root>/cells/**/*.json``) as a DataFrame;
+- ``load_run(root, *paths, overrides=None)``: a finished run's configuration, field, fitted
+  GP hyperparameters and calibrated thresholds (``msgutil.experiment.runs.Run``), whose
+  ``run_one_mission`` reproduces the run's cells byte for byte.
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ from importlib.metadata import version
 from pathlib import Path
 
 __version__ = version("msgutil")
-__all__ = ["__version__", "build_field", "collect_cells", "load_config", "run_one_mission"]
+__all__ = ["__version__", "build_field", "collect_cells", "load_config", "load_run", "run_one_mission"]
 
 
 def load_config(*paths, overrides: dict | None = None) -> dict:
@@ -57,9 +60,13 @@ def run_one_mission(config: dict, field, method: str, seed: int, quantile_set: s
     """One cell of ``method`` (a paper method, a control, ``random_p<100 p>`` or a user's
     method of ``experiment.custom_methods``) on ``field``.
 
-    ``hyper``: GP hyperparameters (default: the config's fixed ones, ``gp.length_scale_m``
-    etc.); ``threshold``: T (needed for the threshold methods; the baselines and random
-    have their own); ``quantile_set``: a name of ``experiment.quantile_sets`` (default: the first).
+    ``hyper``: the GP hyperparameters (``msgutil.sim.gp.Hyper``: length scale, signal
+    variance, mean, noise variance) of every robot's model. Default: the config's
+    ``gp.length_scale_m`` etc., which a pipeline run uses only with ``gp.source: fixed``;
+    otherwise the pipeline uses the pilot fit of ``<root>/calibration/gp.yaml``
+    (``load_run(root).hyper``). ``threshold``: T (needed for the threshold methods; the
+    baselines and random have their own); ``quantile_set``: a name of
+    ``experiment.quantile_sets`` (default: the first).
     """
     from msgutil.experiment.cells import Cell, hyper_from_config, run_mission_for
     from msgutil.sim.utility import threshold_for
@@ -69,6 +76,17 @@ def run_one_mission(config: dict, field, method: str, seed: int, quantile_set: s
         threshold = threshold_for(method, {}, config["experiment"]["custom_methods"])
     cell = Cell(method, quantile_set, int(seed), bool(handshake))
     return run_mission_for(config, field, hyper or hyper_from_config(config), threshold, cell)
+
+
+def load_run(root, *paths, overrides: dict | None = None):
+    """The finished pipeline run in ``root`` (an output root of the configuration ``paths``,
+    default config/config.yaml, plus ``overrides``): a ``Run`` with ``config``, ``field``,
+    ``hyper`` (calibration/gp.yaml), ``thresholds(quantile_set)``, ``threshold(method,
+    quantile_set)`` and ``run_one_mission(method, seed, quantile_set, handshake)``, which
+    simulates a cell as the run's cell job did (the same summary and step log)."""
+    from msgutil.experiment.runs import load_run as load
+
+    return load(root, *paths, overrides=overrides)
 
 
 def collect_cells(root):
