@@ -1,6 +1,7 @@
-"""The public Python API (docs/api.md): its first example runs as written."""
+"""The public Python API (docs/api.md) and the method writer's docs (docs/extending.md): their examples run as written."""
 
 import re
+import sys
 from pathlib import Path
 
 import pandas as pd
@@ -11,8 +12,8 @@ import msgutil
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def examples() -> list[str]:
-    return re.findall(r"```python\n(.*?)```", (ROOT / "docs/api.md").read_text(), flags=re.S)
+def examples(doc: str = "docs/api.md", language: str = "python") -> list[str]:
+    return re.findall(rf"```{language}\n(.*?)```", (ROOT / doc).read_text(), flags=re.S)
 
 
 def test_the_documented_example_runs(monkeypatch, tmp_path):
@@ -50,7 +51,7 @@ def test_a_bad_override_names_the_key():
 
 def test_the_extending_example_is_a_working_method(tmp_path, monkeypatch):
     """docs/extending.md's module, written to a package of its own, named in config and run."""
-    block = re.findall(r"```python\n(.*?)```", (ROOT / "docs/extending.md").read_text(), flags=re.S)[0]
+    block = examples("docs/extending.md")[0]
     (tmp_path / "mypkg").mkdir()
     (tmp_path / "mypkg/__init__.py").write_text("")
     (tmp_path / "mypkg/utils.py").write_text(block)
@@ -61,3 +62,41 @@ def test_the_extending_example_is_a_working_method(tmp_path, monkeypatch):
     mine = msgutil.run_one_mission(config, field, "mine", seed=0, threshold=0.8)
     distance = msgutil.run_one_mission(config, field, "distance", seed=0, threshold=0.8)
     assert mine.summary | {"method": "distance"} == distance.summary  # the worked example is distance
+
+
+def test_the_method_writers_reference_examples_run():
+    """docs/extending.md, "What a method may read": its blocks in order, in one scope."""
+    blocks = [b for b in examples("docs/extending.md") if not b.startswith("# mypkg/")]
+    assert len(blocks) >= 5  # the probe's step, the GP, the message, the teammate, the context
+    scope: dict = {}
+    for block in blocks:
+        exec(compile(block, "docs/extending.md", "exec"), scope)
+    assert scope["k"] == 2 and scope["gain"] > 0
+
+
+def test_the_novelty_example_reads_the_teammate_model(tmp_path, monkeypatch):
+    """docs/extending.md's second example, named in config by its YAML block: at step 0 no
+    teammate holds data, so u^j is the mean |y - prior mean| of the sender's measurement."""
+    import numpy as np
+    import yaml
+
+    from msgutil.experiment.cells import Cell, hyper_from_config, run_mission_for
+
+    module = next(b for b in examples("docs/extending.md") if b.startswith("# mypkg/novelty.py"))
+    (tmp_path / "mypkg").mkdir()
+    (tmp_path / "mypkg/__init__.py").write_text("")
+    (tmp_path / "mypkg/novelty.py").write_text(module)
+    monkeypatch.syspath_prepend(str(tmp_path))
+    for name in [m for m in sys.modules if m.split(".")[0] == "mypkg"]:  # another test's mypkg
+        monkeypatch.delitem(sys.modules, name)
+    named = yaml.safe_load(next(b for b in examples("docs/extending.md", "yaml") if "novelty" in b))
+    config = msgutil.load_config(ROOT / "config/config.yaml", ROOT / "config/small.yaml", overrides=named)
+    field = msgutil.build_field(config, workdir=tmp_path)
+    hyper = hyper_from_config(config)
+    result = run_mission_for(config, field, hyper, 0.0, Cell("novelty", "extrema", 0, False), keep_state=True)
+    _, _, y = result.firsthand[0]
+    first = result.steps[0]
+    assert first["u_1"] == first["u_2"] == float(np.mean(np.abs(y - hyper.mean)))
+    later = [step for step in result.steps if step["robot"] == 0][-1]  # teammates now hold messages
+    assert later["u_1"] != float(np.mean(np.abs(result.firsthand[later["step"]][2] - hyper.mean)))
+    assert result.summary["attempted"] == (3 - 1) * 3 * 4  # T = 0 sends every message
