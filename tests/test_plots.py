@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from msgutil.stats import analysis
+from msgutil.stats import analysis, frontier
 from msgutil.reports import plots
 
 METHODS = ["action", "always", "ego_reward", "never", "reward"]
@@ -119,3 +119,16 @@ def test_every_frontier_curve_has_its_own_style_and_a_users_never_a_controls():
         assert style["color"] not in {s["color"] for m, s in styles.items() if m != user}
         assert style["marker"] not in {"o", "s"}  # the paper's methods' and controls' markers
     assert len(set(plots.USER_COLOURS) | set(plots.METHOD_COLOURS.values())) == 10  # the palette's ten
+
+
+def test_the_frontier_draws_a_panel_per_reading_the_table_holds(tmp_path):
+    """Four readings (the field reading's two beside the paper's) give a second row of panels;
+    a table with the paper's two readings only keeps one row."""
+    from matplotlib.image import imread  # noqa: PLC0415
+
+    two = pd.read_csv(COMMITTED_FRONTIERS[0])
+    two = two[[c for c in two.columns if not c.startswith("field_")]]
+    four = two.assign(**{f"field_{c}": two[c] for c in two.columns if c.startswith("rmse_")})
+    assert set(frontier.ERROR_COLUMNS["field_mean"]) <= set(four.columns)
+    heights = [imread(plots.frontier(t, tmp_path / name)[1]).shape[0] for name, t in (("two", two), ("four", four))]
+    assert 1.8 < heights[1] / heights[0] < 2.2

@@ -335,13 +335,16 @@ def frontier_style(method: str, swept: bool, users: list[str]) -> dict:
 
 
 def frontier(table: pd.DataFrame, stem) -> tuple[Path, Path]:
-    """Attempted load (x) against the RMSE change vs Always (y), one panel per RMSE reading (the
-    paper's quantile RMSE above, the added field RMSE below): one line per swept method through
-    its percentiles with 95% CI bars on both axes, Always and Never as points (``frontier_style``)."""
+    """Attempted load (x) against the RMSE change vs Always (y), one panel per RMSE reading the
+    table holds (the paper's quantile RMSE in the first row, the added field RMSE in the
+    second): one line per swept method through its percentiles with 95% CI bars on both axes,
+    Always and Never as points (``frontier_style``)."""
     users = [m for m in method_order(table["method"]) if m not in METHOD_COLOURS and m not in CONTROL_GREYS]
+    panels = {reading: columns for reading, columns in ERROR_COLUMNS.items() if set(columns) <= set(table.columns)}
+    n_rows = -(-len(panels) // 2)
     with matplotlib.rc_context(STYLE):
-        fig = _figure(figsize=(11.0, 8.8))
-        for ax, (reading, (column, low, high)) in zip(fig.subplots(2, 2).ravel(), ERROR_COLUMNS.items()):
+        fig = _figure(figsize=(11.0, 4.4 * n_rows))
+        for ax, (reading, (column, low, high)) in zip(np.ravel(fig.subplots(n_rows, 2)), panels.items()):
             for method in method_order(table["method"]):
                 rows = table[table["method"] == method].sort_values("attempted_mean")
                 x, y = rows["attempted_mean"], rows[column]
