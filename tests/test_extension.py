@@ -77,7 +77,7 @@ def test_the_outside_method_gets_a_frontier_curve_and_a_claim(extended):
     claims = pd.read_csv(point / "stats/frontier_claims.csv")
     assert "beats_distance_equal_load_closeness" in set(claims["claim"])
     text = (extended / SMALL_OUT / "environments.md").read_text()
-    assert "closeness vs Distance-only" in text or "closeness's curve" in text
+    assert "- closeness against Distance-only, median of paired RMSE changes vs Always: " in text
 
 
 def test_a_method_that_cannot_be_imported_fails_before_any_job_naming_the_key(tmp_path):

@@ -109,15 +109,15 @@ def test_every_frontier_curve_has_its_own_style_and_a_users_never_a_controls():
     methods = ["action", "reward", "ego_reward", "always", "never", "distance", "random"]
     users = ["closeness", "novelty", "mine"]
     styles = {m: plots.frontier_style(m, m not in ("always", "never"), users) for m in methods + users}
-    pairs = [(s["color"], s["marker"]) for s in styles.values()]
-    assert len(set(pairs)) == len(pairs)  # colour and marker together tell every curve apart
+    assert len({s["color"] for s in styles.values()}) == len(styles)  # a colour each
+    assert len({s["marker"] for s in styles.values()}) == len(styles)  # and a marker each
     controls = [styles[m] for m in ("distance", "random")]
     assert all(s["ls"] == "--" for s in controls)
     for user in users:
         style = styles[user]
         assert style["ls"] == "-"
         assert style["color"] not in {s["color"] for m, s in styles.items() if m != user}
-        assert style["marker"] not in {"o", "s"}  # the paper's methods' and controls' markers
+        assert style["marker"] not in set(plots.FRONTIER_MARKERS.values())  # the paper's methods' and controls'
     assert len(set(plots.USER_COLOURS) | set(plots.METHOD_COLOURS.values())) == 10  # the palette's ten
 
 

@@ -320,18 +320,23 @@ FRONTIER_LABELS = {  # RMSE reading (stats.frontier.ERROR_COLUMNS) -> its axis l
 # Users' methods on the frontier: the colour-blind palette's colours that no paper method
 # uses and markers that no other curve uses, solid (the controls are grey and dashed).
 USER_COLOURS = ("#de8f05", "#56b4e9", "#ca9161", "#fbafe4", "#ece133")
-USER_MARKERS = ("D", "^", "v", "P", "X", "*")
+USER_MARKERS = ("*", "h", "<", ">", "p", "8")
+# Every other curve's marker: each paper method and each control its own.
+FRONTIER_MARKERS = {"action": "o", "reward": "^", "ego_reward": "v", "always": "s", "never": "D",
+                    "distance": "X", "random": "P"}
 
 
 def frontier_style(method: str, swept: bool, users: list[str]) -> dict:
     """{color, marker, ls} of a method's frontier curve: the paper's methods in their
-    colours with circles (squares for the unswept Always and Never), the controls grey and
-    dashed, and users' methods (``users``, in legend order) each a colour of USER_COLOURS
-    and a marker of USER_MARKERS, solid."""
+    colours, the controls in two greys and dashed, each with a marker of its own
+    (FRONTIER_MARKERS), and users' methods (``users``, in legend order) each a colour of
+    USER_COLOURS and a marker of USER_MARKERS, solid. ``swept``: whether it has a curve
+    (the unswept Always and Never are points)."""
     if method in users:
         i = users.index(method)
         return {"color": USER_COLOURS[i % len(USER_COLOURS)], "marker": USER_MARKERS[i % len(USER_MARKERS)], "ls": "-"}
-    return {"color": _colour(method), "marker": "o" if swept else "s", "ls": "--" if method in CONTROL_GREYS else "-"}
+    return {"color": _colour(method), "marker": FRONTIER_MARKERS.get(method, "o" if swept else "s"),
+            "ls": "--" if method in CONTROL_GREYS else "-"}
 
 
 def frontier(table: pd.DataFrame, stem) -> tuple[Path, Path]:
