@@ -196,17 +196,21 @@ def test_tiny_study_claims_table(tiny_study):
     assert per_point.nunique() == 1  # every point has every claim, once
     defined = claims.dropna(subset=["estimate", "ci_low", "ci_high"])
     assert (defined["ci_low"] <= defined["estimate"]).all() and (defined["estimate"] <= defined["ci_high"]).all()
-    verdicts = {"reproduced", "direction holds", "inconclusive", "contradicted", "not evaluable"}
+    verdicts = {"reproduced", "direction holds", "negligible", "inconclusive", "contradicted", "not evaluable"}
     judged = claims[claims["verdict"] != "matched by construction"]
     assert set(judged["verdict"]) <= verdicts and claims["verdict"].notna().all()
+    assert set(judged["bearing"]) <= {"supports", "contradicts", "undecided", "not judged"}
+    assert judged.loc[judged["verdict"] == "inconclusive", "seeds_needed"].notna().all()
+    assert judged.loc[judged["verdict"] != "inconclusive", "seeds_needed"].isna().all()
     # only the team-matched point's target (Table I's reading) is matched by construction
     matched = claims[claims["verdict"] == "matched by construction"]
     assert matched[["point", "claim"]].values.tolist() == [["team_matched", "never_rmse"]]
-    # both RMSE readings, side by side, for every RMSE claim
+    # every RMSE reading, side by side, for every RMSE claim: the paper's two and the field error's two
     rmse = claims[claims["point"] == "default"].dropna(subset=["reading"])
-    assert set(rmse["reading"]) == {"median", "mean"}
-    assert sorted(rmse.loc[rmse["reading"] == "mean", "claim"]) == sorted(
-        f"{c}_mean" for c in rmse.loc[rmse["reading"] == "median", "claim"])
+    assert set(rmse["reading"]) == {"median", "mean", "field_median", "field_mean"}
+    median = rmse.loc[rmse["reading"] == "median", "claim"]
+    for reading, suffix in (("mean", "_mean"), ("field_median", "_field"), ("field_mean", "_field_mean")):
+        assert sorted(rmse.loc[rmse["reading"] == reading, "claim"]) == sorted(f"{c}{suffix}" for c in median)
     assert (tiny_study / f"{SMALL_OUT}/figures/claims_map.png").stat().st_size > 0
     assert "## " in (tiny_study / f"{SMALL_OUT}/study.md").read_text()
 
@@ -287,7 +291,10 @@ def test_tiny_study_frontier_end_points(tiny_study):
     assert "load-accuracy frontier" in environments and "jasper" not in environments  # not points here
     assert "the utilities against the controls (equal load)" in environments
     claims = pd.read_csv(tiny_study / STUDY_OUT / "default/stats/frontier_claims.csv")
-    expected = [f"beats_distance_equal_load_{m}{s}" for m in ("action", "ego_reward", "reward") for s in ("", "_mean")]
+    expected = [f"beats_distance_equal_load_{m}{s}" for m in ("action", "ego_reward", "reward")
+                for s in ("", "_mean", "_field", "_field_mean")]
     assert sorted(claims["claim"]) == sorted(expected)  # one per utility method and RMSE reading
     assert claims["paper_value"].isna().all()
-    assert set(claims["verdict"]) <= {"direction holds", "inconclusive", "contradicted", "not evaluable"}
+    assert set(claims["verdict"]) <= {"direction holds", "negligible", "inconclusive", "contradicted", "not evaluable"}
+    found = pd.read_csv(tiny_study / STUDY_OUT / "default/stats/frontier_comparisons.csv")
+    assert set(found["control"]) == {"distance", "random"} and (found["margin"] == 1.84).all()
