@@ -228,12 +228,14 @@ def _width_ratios(claims: pd.DataFrame) -> list[str]:
     lines = ["## What the field-error reading buys", "",
              "The added reading is the RMSE of eq. 5's pooled mean against the field over every valid point "
              "(not the paper's metric). Each cell: its 95% CI's width over the quantile-RMSE twin's at the "
-             "same point (below 1: the field reading is the sharper); n/a where the twin's CI has zero width.",
+             "same point (below 1: the field reading is the sharper); n/a where the twin's CI has zero width, "
+             "and the median is over the points where it has not.",
              "", "| Estimand (quantile RMSE) | " + " | ".join(f"`{p}`" for p in points)
-             + " | median over all points |", "|:---|" + "---:|" * (len(points) + 1)]
+             + " | median over the points | points |", "|:---|" + "---:|" * (len(points) + 2)]
     for base, ratio in twins.items():
         cells = [format_number(ratio.get(p, math.nan), ".2f") for p in points]
-        lines.append(f"| {base} | " + " | ".join(cells) + f" | {format_number(ratio.median(), '.2f')} |")
+        lines.append(f"| {base} | " + " | ".join(cells) + f" | {format_number(ratio.median(), '.2f')} "
+                     f"| {int(ratio.notna().sum())} |")
     return lines + [""]
 
 
