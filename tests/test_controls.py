@@ -1,4 +1,4 @@
-"""The controls (issue 17): random sending and distance-only, their names, thresholds,
+"""The controls: random sending and distance-only, their names, thresholds,
 determinism, the cell grid, the frontier roots, and the comparison at equal load."""
 
 import math

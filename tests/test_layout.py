@@ -1,4 +1,4 @@
-"""The package's layers and the workflow's entry points (issue 18).
+"""The package's layers and the workflow's entry points.
 
 - every import between msgutil's modules runs downward, by the table ``ALLOWED``;
 - no module is over 450 lines;

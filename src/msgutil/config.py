@@ -43,7 +43,7 @@ def schema() -> dict:
 def _schema() -> dict:
     """The schema, parsed once per process: the workflow validates every study point,
     candidate and frontier root at parse time, and parsing the YAML each time was most of
-    a dry run's time (issue 19). Read only, never mutated (defaults are deep-copied out)."""
+    a dry run's time. Read only, never mutated (defaults are deep-copied out)."""
     text = resources.files("msgutil").joinpath(SCHEMA_RESOURCE).read_text()
     return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))  # libyaml's, where built
 

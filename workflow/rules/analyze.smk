@@ -37,7 +37,7 @@ rule stats:
     log:
         "{root}/logs/stats.log",
     # Of the jobs that the collected cells release, the figures wait only for this one:
-    # start it first (issue 19, item 3; it changes only the order of jobs).
+    # start it first (it changes only the order of jobs).
     priority: 1
     conda:
         ENV

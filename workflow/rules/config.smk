@@ -135,7 +135,7 @@ _ALL_RULES_OPTIONS = (
 def _default_target_only():
     """True when this `snakemake` command builds only the default target `all` (no targets
     or just `all`, none of _ALL_RULES_OPTIONS, this workflow not used as a module): its DAG
-    reads the default replication's cells and no other root's (issue 19, item 5)."""
+    reads the default replication's cells and no other root's."""
     args = _command_line()
     if args is None or not workflow.is_main_process:
         return False

@@ -41,7 +41,7 @@ def plan(dry_run_stdout: str) -> list[dict]:
 
 
 def ideal(jobs: list[dict], run_s: list[float], cores: int) -> dict:
-    """A run's ideal from its own jobs (issue 19, item 3): the larger of the critical path
+    """A run's ideal from its own jobs (imports count as start-up, not run time): the larger of the critical path
     through the DAG (job A precedes B when one of A's outputs is B's input) weighted by the
     jobs' run times, and the total run time over ``cores``."""
     producer = {out: i for i, j in enumerate(jobs) for out in j["outputs"]}

@@ -11,7 +11,7 @@ from msgutil.jobs import lazy_import
 
 # Each job that calls this module runs one of its stages: the figures' plotting stack and
 # the statistics and report modules load when a stage first uses them, so that, e.g., the
-# table job does not import matplotlib (issue 19, item 3: post-cell job start-up).
+# table job does not import matplotlib (a post-cell job's start-up is mostly its imports).
 lazy_import(
     "msgutil.reports.plots",
     "msgutil.reports.environments",
