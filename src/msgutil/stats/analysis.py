@@ -64,7 +64,6 @@ RMSE_READINGS = {
     "field_median": FIELD_COLUMNS[0],
     "field_mean": FIELD_COLUMNS[1],
 }
-PAPER_READINGS = ("median", "mean")  # the readings of the paper's own error metric
 # reading -> (cell column of its error, its statistic: "median" or "mean")
 READING_PARTS = {
     "median": ("rmse", "median"),

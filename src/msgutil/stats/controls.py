@@ -190,9 +190,9 @@ def statement_text(row: dict, max_load: float) -> str:
     }[row["statement"]]
     average = (f"on average {c}'s error is {abs(row['difference']):.2f} pp "
                f"{'higher' if row['difference'] > 0 else 'lower'} than {m}'s"
-               if row["difference"] != 0 else f"on average the two errors are equal")
+               if row["difference"] != 0 else "on average the two errors are equal")
     seeds = (f"; about {mg.reach_text(row['seeds_needed'])} seeds would decide it"
-             if math.isfinite(row["seeds_needed"]) or math.isinf(row["seeds_needed"]) else "")
+             if not math.isnan(row["seeds_needed"]) else "")
     return f"- {m} against {c}, {reading}: {said}; {average}{seeds}."
 
 
