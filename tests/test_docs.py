@@ -36,7 +36,7 @@ def test_every_config_key_the_interpretations_cite_exists():
 def test_links_to_the_interpretations_reach_a_heading():
     anchors = set(_headings())
     linked = {}
-    for path in (ROOT / "README.md", ROOT / "config" / "README.md"):
+    for path in (ROOT / "README.md", ROOT / "config" / "README.md", *sorted((ROOT / "docs").glob("*.md"))):
         for anchor in re.findall(r"interpretations\.md#([\w-]+)", path.read_text()):
             linked[anchor] = str(path.relative_to(ROOT))
     for anchor in re.findall(r"\]\(#([\w-]+)\)", INTERPRETATIONS.read_text()):

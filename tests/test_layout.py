@@ -180,7 +180,7 @@ def test_workflow_deploys_as_a_module(tmp_path):
     assert not (tmp_path / "results").exists()  # a dry run writes nothing
 
 
-def test_readme_shows_the_module_snippet():
-    text = (ROOT / "README.md").read_text()
+def test_usage_doc_shows_the_module_snippet():
+    text = (ROOT / "docs" / "usage.md").read_text()
     shown = MODULE_SNAKEFILE.format(snakefile="/path/to/msgutil/workflow/Snakefile")
     assert f"```python\n{shown}```" in text

@@ -44,7 +44,7 @@ config.clear()
 config.update(_validated)
 
 # One BLAS thread per job: two jobs with two threads each on two cores are
-# many times slower than one thread per job (README, "Performance").
+# many times slower than one thread per job (docs/performance.md).
 BLAS_THREADS = config["compute"]["blas_threads"]
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ[_var] = str(BLAS_THREADS)

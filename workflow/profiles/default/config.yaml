@@ -5,7 +5,7 @@
 cores: 2
 # The cell jobs are generated rules, one per batch (simulate_<root>_<batch>, see
 # workflow/rules/simulate.smk), so their memory comes from the default resources:
-# one default cell peaks at about 240 MB (README, Performance) and a batch runs its
+# one default cell peaks at about 240 MB (docs/performance.md) and a batch runs its
 # cells one after another. Every other rule declares its own mem_mb.
 default-resources:
   mem_mb: 500
