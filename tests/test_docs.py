@@ -18,10 +18,29 @@ def _schema_keys(node: dict, prefix: str = "") -> set[str]:
     return keys
 
 
-def _headings() -> dict[str, str]:
-    """{GitHub anchor: heading text} of every heading of docs/interpretations.md."""
-    headings = re.findall(r"^#+ (.+)$", INTERPRETATIONS.read_text(), flags=re.M)
+USER_DOCS = (ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md")),
+             *(ROOT / d / "README.md" for d in ("config", "data", "tests")))
+
+
+def _headings(path: Path = INTERPRETATIONS) -> dict[str, str]:
+    """{GitHub anchor: heading text} of every heading of a markdown file."""
+    headings = re.findall(r"^#+ (.+)$", path.read_text(), flags=re.M)
     return {re.sub(r"[^\w\- ]", "", h.strip().lower()).replace(" ", "-"): h for h in headings}
+
+
+def test_relative_links_of_the_user_docs_reach_a_file_and_heading():
+    broken = []
+    for doc in USER_DOCS:
+        for target in re.findall(r"\]\(([^)\s]+)\)", doc.read_text()):
+            if re.match(r"[a-z]+:", target):
+                continue  # a web address
+            file, _, anchor = target.partition("#")
+            path = (doc.parent / file).resolve() if file else doc
+            if not path.exists():
+                broken.append(f"{doc.relative_to(ROOT)}: {target} (no such file)")
+            elif anchor and anchor not in _headings(path):
+                broken.append(f"{doc.relative_to(ROOT)}: {target} (no such heading)")
+    assert not broken
 
 
 def test_every_config_key_the_interpretations_cite_exists():
@@ -36,7 +55,7 @@ def test_every_config_key_the_interpretations_cite_exists():
 def test_links_to_the_interpretations_reach_a_heading():
     anchors = set(_headings())
     linked = {}
-    for path in (ROOT / "README.md", ROOT / "config" / "README.md", *sorted((ROOT / "docs").glob("*.md"))):
+    for path in USER_DOCS:
         for anchor in re.findall(r"interpretations\.md#([\w-]+)", path.read_text()):
             linked[anchor] = str(path.relative_to(ROOT))
     for anchor in re.findall(r"\]\(#([\w-]+)\)", INTERPRETATIONS.read_text()):
