@@ -12,6 +12,7 @@ import yaml
 from msgutil.stats import analysis, claims, inference
 from msgutil.reports import plots, replication as report, study as study_report
 from msgutil.stages import outputs as reporting
+from markdown_text import rough_edges
 
 REPORTED = Path(__file__).resolve().parents[1] / "paper" / "reported.yaml"
 SETS = ("quartiles", "median_extrema", "extrema")
@@ -166,6 +167,7 @@ def test_study_markdown_states_where_each_claim_holds(two_points, reported):
     section = text.split("### reward_tradeoff_load\n")[1].split("###")[0]
     assert "- holds (reproduced) at: `paper_like`" in section
     assert "- fails (contradicted) at: `swapped`" in section
+    assert not rough_edges(text)
     conclusion = text.split("## Conclusion\n")[1]
     assert "`reward_tradeoff_load` is supported at `paper_like` and contradicted at `swapped`." in conclusion
     assert "Table I at `paper_like` beside the paper's" in text and "always_successful: 44.9" in text

@@ -82,7 +82,7 @@ def test_every_import_runs_downward_through_the_layers():
 
 
 def test_sim_imports_nothing_above_it():
-    """The issue's check, by name: msgutil/sim/ imports none of stats, reports, stages, bench."""
+    """The simulator stands alone: msgutil/sim/ imports none of stats, reports, stages, bench."""
     for path in sorted((PACKAGE / "sim").glob("*.py")):
         module = module_name(path)
         for imported in msgutil_imports(ast.parse(path.read_text()), module):

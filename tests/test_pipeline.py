@@ -10,6 +10,7 @@ import pandas as pd
 import pytest
 import yaml
 
+from markdown_text import rough_edges
 from msgutil.data.field import Field
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -290,6 +291,9 @@ def test_tiny_study_frontier_end_points(tiny_study):
     assert "## Synthetic scene, full frame (`default`)" in environments
     assert "load-accuracy frontier" in environments and "jasper" not in environments  # not points here
     assert "the utilities against the controls (equal load)" in environments
+    assert "## In one screen" in environments and "](study/default/figures/frontier.png)" in environments
+    reports = [environments] + [p.read_text() for p in (tiny_study / SMALL_OUT).rglob("*.md")]
+    assert len(reports) > 3 and not [rough_edges(r) for r in reports if rough_edges(r)]
     claims = pd.read_csv(tiny_study / STUDY_OUT / "default/stats/frontier_claims.csv")
     expected = [f"beats_distance_equal_load_{m}{s}" for m in ("action", "ego_reward", "reward")
                 for s in ("", "_mean", "_field", "_field_mean")]

@@ -1,4 +1,4 @@
-"""Two readings of the GP model under which greedy planning reads the values (issue 16, item 5).
+"""Two readings of the GP model under which greedy planning reads the values.
 
 PROTOTYPE, outside the pipeline: nothing under src/ is changed. It reuses msgutil's
 mission, GP, objective, fit and calibration functions, and swaps in

@@ -90,6 +90,9 @@ rule environments_report:
             f"{root}/stats/frontier_claims.csv"
             for root in ENVIRONMENT_FRONTIERS.values()
         ],
+        frontier_figures=[
+            f"{root}/figures/frontier.png" for root in ENVIRONMENT_FRONTIERS.values()
+        ],
     output:
         report(
             ENVIRONMENTS_REPORT,

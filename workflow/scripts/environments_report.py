@@ -11,7 +11,12 @@ with job(snakemake.log[0], snakemake.threads):
         dict(
             zip(
                 snakemake.params.frontier_points,
-                zip(snakemake.input.frontier, snakemake.input.comparisons, snakemake.input.frontier_claims),
+                zip(
+                    snakemake.input.frontier,
+                    snakemake.input.comparisons,
+                    snakemake.input.frontier_claims,
+                    snakemake.input.frontier_figures,
+                ),
             )
         ),
         snakemake.input.reported,

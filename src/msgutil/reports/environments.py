@@ -96,8 +96,61 @@ def control_summary(environments: dict) -> list[str]:
         told = [f"{DISPLAY_NAMES.get(r.method, r.method)} {r.statement} "
                 f"{DISPLAY_NAMES.get(r.control, r.control)} ({controls.READINGS[r.error]})"
                 for r in found.itertuples() if r.statement not in (controls.UNTOLD, controls.EQUIVALENT)]
-        lines.append(f"- {title}: of {len(found)} comparisons, {said or 'none'}"
+        lines.append(f"- {title}: " + (f"of {len(found)} comparisons, {said}" if said else "no comparisons")
                      + (f"; {'; '.join(told)}." if told else "."))
+    return lines
+
+
+SUMMARY_CLAIMS = {
+    "never_rmse_mean": "Never: mean-RMSE change %",
+    "action_load": "Action: load cut %",
+    "action_rmse_mean": "Action: mean-RMSE change %",
+}
+
+
+def _summary_table(environments: dict) -> list[str]:
+    """One row per environment: the estimates and CIs of ``SUMMARY_CLAIMS``, each with its verdict."""
+    lines = ["| Environment | " + " | ".join(SUMMARY_CLAIMS.values()) + " |",
+             "|:---|" + "---:|" * len(SUMMARY_CLAIMS)]
+    for title, env in environments.items():
+        by_claim = env["claims"].set_index("claim")
+        cells = []
+        for claim in SUMMARY_CLAIMS:
+            r = by_claim.loc[claim] if claim in by_claim.index else None
+            cells.append("n/a" if r is None or math.isnan(r["estimate"]) else
+                         f"{r['estimate']:.3g} [{r['ci_low']:.3g}, {r['ci_high']:.3g}] ({r['verdict']})")
+        lines.append(f"| {title} (`{env['point']}`) | " + " | ".join(cells) + " |")
+    return lines
+
+
+def _costliest_silence(environments: dict) -> tuple[str, dict] | None:
+    """The environment with a frontier where withholding every message costs most (Never's
+    mean-RMSE change), or None when no environment has a frontier."""
+    def never_cost(env):
+        rows = env["claims"].loc[env["claims"]["claim"] == "never_rmse_mean", "estimate"]
+        return -math.inf if rows.empty or math.isnan(rows.iloc[0]) else rows.iloc[0]
+    with_frontier = [(title, env) for title, env in environments.items() if env["frontier"] is not None]
+    return max(with_frontier, key=lambda item: never_cost(item[1]), default=None)
+
+
+def _summary(environments: dict) -> list[str]:
+    """The report's one screen: the environments' key estimates, the equal-load comparisons,
+    and the frontier of the environment where communication matters most."""
+    lines = ["## In one screen", "",
+             "How much communication matters in each environment, and what Action buys (95% CIs over "
+             "seeds, verdicts as in `study.md`):", "", *_summary_table(environments), ""]
+    compared = control_summary(environments)
+    if compared:
+        lines += ["Does a utility beat the controls at equal load? Each utility method against each control "
+                  "and RMSE reading on the frontier (the sections below give each comparison):", "",
+                  *compared, ""]
+    costliest = _costliest_silence(environments)
+    if costliest is not None and costliest[1].get("figure"):
+        title, env = costliest
+        lines += [f"The frontier where withholding every message costs most, {title} (`{env['point']}`): "
+                  "each method's mean load against its RMSE change vs Always as its threshold is swept, "
+                  "the controls beside them.", "", f"![Load-accuracy frontier at `{env['point']}`]({env['figure']})",
+                  ""]
     return lines
 
 
@@ -108,7 +161,8 @@ def environments_markdown(environments: dict, reported: dict, max_load: float) -
 
     ``environments``: {title: {"point": name, "table_ci": inference.table_one_ci output,
     "claims": that point's claims.csv frame, "frontier", "comparisons" and "frontier_claims":
-    its frontier table, ``controls.comparisons`` and ``controls.frontier_claims`` frames, or None}}.
+    its frontier table, ``controls.comparisons`` and ``controls.frontier_claims`` frames, or None,
+    and "figure": the frontier figure's path relative to the report, or None}}.
     """
     lines = [
         "# The replication in each environment",
@@ -118,17 +172,16 @@ def environments_markdown(environments: dict, reported: dict, max_load: float) -
         "whole and as its reservoir alone (study points, 30 seeds each; verdicts as in `study.md`).",
         "",
     ]
-    summary = control_summary(environments)
-    if summary:
-        lines += ["Does a utility beat the controls at equal load? Each utility method against each control "
-                  "and RMSE reading on the frontier (the sections below give each comparison):", "",
-                  *summary, ""]
+    lines += _summary(environments)
     for title, env in environments.items():
         lines += [f"## {title} (`{env['point']}`)", ""]
-        lines += [table_ci_section(env["table_ci"], reported, f"{title}: Table I with 95% CIs")]
+        lines += [table_ci_section(env["table_ci"], reported, f"{title}: Table I with 95% CIs", level=3)]
         lines += [f"### {title}: claims", ""] + _claims_table(env["claims"]) + [""]
         if env["frontier"] is not None:
-            lines += [f"### {title}: load-accuracy frontier", "", fr.dominance_text(env["frontier"], max_load)]
+            lines += [f"### {title}: load-accuracy frontier", ""]
+            if env.get("figure"):
+                lines += [f"![Load-accuracy frontier at `{env['point']}`]({env['figure']})", ""]
+            lines += [fr.dominance_text(env["frontier"], max_load)]
             lines += [f"### {title}: the utilities against the controls (equal load)", "", CONTROLS_INTRO,
                       *_common_loads_table(env["comparisons"]), "",
                       controls.control_text(env["comparisons"], max_load)]

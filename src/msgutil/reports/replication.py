@@ -82,7 +82,7 @@ def build_report(reported: dict, table: pd.DataFrame, stats: dict, context: dict
         f"Produced by msgutil {__version__}.",
         "",
         "The paper's drone hyperspectral data is not public. The default field of this "
-        "project is a synthetic lake scene, so absolute numbers are not expected to match the "
+        "project is a synthetic scene made by the pipeline, so absolute numbers are not expected to match the "
         f"paper; the verdicts below judge directions and orderings. Field used: {source}.",
         "",
         "## Run context",
@@ -115,15 +115,17 @@ def build_report(reported: dict, table: pd.DataFrame, stats: dict, context: dict
     return "\n".join(lines)
 
 
-def table_ci_section(table_ci: pd.DataFrame, reported: dict, title: str = "Table I with 95% CIs") -> str:
-    """A Markdown section: every Table I entry, the paper's value beside the estimate and its CI.
+def table_ci_section(table_ci: pd.DataFrame, reported: dict, title: str = "Table I with 95% CIs",
+                     level: int = 2) -> str:
+    """A Markdown section (its heading at ``level``): every Table I entry, the paper's value
+    beside the estimate and its CI.
 
     ``table_ci`` is ``inference.table_one_ci`` output; rows where both values are
     undefined (Always's changes) are left out. Ends in a newline.
     """
     paper = reported_table(reported)
     lines = [
-        f"## {title}",
+        f"{'#' * level} {title}",
         "",
         "Percentile 95% intervals from a cluster bootstrap over seeds (every cell of a drawn seed "
         "is kept, a seed drawn twice counts twice). \"inside\" says whether the paper's value lies "

@@ -48,7 +48,12 @@ def _points_with(rows: pd.DataFrame, levels, column: str = "verdict") -> list[st
 
 
 def _names(points: list[str]) -> str:
-    return ", ".join(f"`{p}`" for p in points) if points else "none"
+    return ", ".join(f"`{p}`" for p in points)
+
+
+def _where(points: list[str]) -> str:
+    """"at: `a`, `b`", or "nowhere" for no points."""
+    return f"at: {_names(points)}" if points else "nowhere"
 
 
 def _interval(r) -> str:
@@ -71,15 +76,15 @@ def _claim_section(claim: str, rows: pd.DataFrame, reported: dict) -> list[str]:
         f"{first['description']}. Paper: {paper_text} Paper value: {format_number(first['paper_value'], '.4g')}."
         f"{margin}",
         "",
-        f"- holds (reproduced) at: {_names(_points_with(rows, [cl.REPRODUCED]))}",
-        f"- holds in direction only at: {_names(_points_with(rows, [cl.DIRECTION_HOLDS]))}",
-        f"- negligible (no effect beyond ±δ; {_negligible_bearing(first)} the claim) at: {_names(negligible)}",
-        f"- inconclusive at: {_names(_points_with(rows, [cl.INCONCLUSIVE]))}",
-        f"- fails (contradicted) at: {_names(_points_with(rows, [cl.CONTRADICTED]))}",
+        f"- holds (reproduced) {_where(_points_with(rows, [cl.REPRODUCED]))}",
+        f"- holds in direction only {_where(_points_with(rows, [cl.DIRECTION_HOLDS]))}",
+        f"- negligible (no effect beyond ±δ; {_negligible_bearing(first)} the claim) {_where(negligible)}",
+        f"- inconclusive {_where(_points_with(rows, [cl.INCONCLUSIVE]))}",
+        f"- fails (contradicted) {_where(_points_with(rows, [cl.CONTRADICTED]))}",
     ]
     for level in cl.UNJUDGED:
         if rows["verdict"].eq(level).any():
-            lines.append(f"- {level} at: {_names(_points_with(rows, [level]))}")
+            lines.append(f"- {level} {_where(_points_with(rows, [level]))}")
     lines += ["", "| Point | Estimate [95% CI] | p | p (Holm) | Verdict | Claim is | Seeds to decide "
               "| Direction-only rule |", "|:---|---:|---:|---:|:---|:---|---:|:---|"]
     for r in rows.itertuples(index=False):
@@ -239,6 +244,16 @@ def _width_ratios(claims: pd.DataFrame) -> list[str]:
     return lines + [""]
 
 
+def _counted(n: int, noun: str) -> str:
+    """``n`` and the noun, plural unless n is 1: "1 study point", "18 study points"."""
+    return f"{n} {noun}" if n == 1 else f"{n} {noun}s"
+
+
+def _listed(names: list) -> str:
+    """`` (a, b)`` after a count, or nothing when the list is empty."""
+    return f" ({', '.join(names)})" if names else ""
+
+
 def _conclusion(claims: pd.DataFrame, matched: list) -> list[str]:
     """Plain-language summary from the verdicts' bearing on the claims alone."""
     always, never, mixed = [], [], []
@@ -249,8 +264,8 @@ def _conclusion(claims: pd.DataFrame, matched: list) -> list[str]:
             continue
         (always if supports.all() else never if not supports.any() else mixed).append((claim, evaluated))
     n_points = claims["point"].nunique()
-    lines = [f"Over {n_points} study point(s): "
-             f"{len(always)} estimand(s) are supported at every point where they are judged, "
+    lines = [f"Over {_counted(n_points, 'study point')}: "
+             f"{_counted(len(always), 'estimand')} supported at every point where judged, "
              f"{len(mixed)} at some points only and {len(never)} nowhere."]
     if always:
         lines.append(f"Robust: {', '.join(c for c, _ in always)}.")
@@ -272,8 +287,8 @@ def _conclusion(claims: pd.DataFrame, matched: list) -> list[str]:
         holding = rows.loc[rows["bearing"] == cl.SUPPORTS, "claim"].tolist()
         failing = rows.loc[rows["bearing"] == cl.CONTRADICTS, "claim"].tolist()
         lines.append(f"In the {env['kind']} environment (`{env['point']}`) {len(holding)} of {len(rows)} judged "
-                     f"estimands are supported ({', '.join(holding) or 'none'}) and {len(failing)} are "
-                     f"contradicted ({', '.join(failing) or 'none'}).")
+                     f"estimands are supported{_listed(holding)} and {len(failing)} are "
+                     f"contradicted{_listed(failing)}.")
     return ["## Conclusion", "", " ".join(lines), ""]
 
 
@@ -283,8 +298,8 @@ def _by_reading(claims: pd.DataFrame, readings: dict) -> list[str]:
     labels = list(dict.fromkeys(readings[p] for p in claims["point"].unique()))
     lines = ["## Where each claim holds, by model reading and RMSE reading", "",
              "Each cell: the number of points of that GP reading where the estimand is supported (it holds, "
-             "or is negligible for a \"does not worsen\" claim), of those where it is judged. Suffixes: "
-             "none, Table I's reading (median of the paired changes); `_mean`, the text's (change of the "
+             "or is negligible for a \"does not worsen\" claim), of those where it is judged. An id without "
+             "a suffix is Table I's reading (median of the paired changes); `_mean`, the text's (change of the "
              "mean RMSE); `_field` and `_field_mean`, the same two statistics of the added field RMSE.", "",
              "| Claim | RMSE reading | " + " | ".join(labels) + " |",
              "|:---|:---|" + "---:|" * len(labels)]

@@ -15,7 +15,7 @@ from msgutil.files import read_yaml
 
 
 def scene(config: dict, out_tif, choice_yaml=None) -> None:
-    """Write the synthetic lake scene; with ``choice_yaml`` (match_environment's output)
+    """Write the synthetic scene; with ``choice_yaml`` (match_environment's output)
     its chosen scene settings replace the configured ones."""
     from msgutil.data.scene import make_scene  # noqa: PLC0415 - scipy.ndimage: the field job never needs it
 

@@ -5,6 +5,7 @@ output paths) that a Snakemake script calls (see ``msgutil.stages.calibration`` 
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 from msgutil.jobs import lazy_import
@@ -229,15 +230,16 @@ def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs:
     """results/environments.md from each environment's point files.
 
     ``names`` {point: title}, aligned with ``tables_ci`` and ``claims_csvs``;
-    ``frontier_csvs`` {point: (frontier.csv, frontier_comparisons.csv, frontier_claims.csv)}
-    for the points that have a frontier.
+    ``frontier_csvs`` {point: (frontier.csv, frontier_comparisons.csv, frontier_claims.csv,
+    frontier.png)} for the points that have a frontier.
     """
     def frontier_files(point):
         if point not in frontier_csvs:
-            return {"frontier": None, "comparisons": None, "frontier_claims": None}
-        table, found, claims_csv = (pd.read_csv(p, keep_default_na=False, na_values=[""])
-                                    for p in frontier_csvs[point])
-        return {"frontier": table, "comparisons": found, "frontier_claims": claims_csv}
+            return {"frontier": None, "comparisons": None, "frontier_claims": None, "figure": None}
+        *csvs, figure = frontier_csvs[point]
+        table, found, claims_csv = (pd.read_csv(p, keep_default_na=False, na_values=[""]) for p in csvs)
+        return {"frontier": table, "comparisons": found, "frontier_claims": claims_csv,
+                "figure": Path(os.path.relpath(figure, Path(out_md).parent)).as_posix()}
 
     envs = {
         title: {

@@ -60,7 +60,7 @@ RULES = {
     ),
 }
 GENERAL_RULE = (
-    "A claim whose inputs are missing or undefined (method absent, NaN) is "
+    "A claim whose inputs are missing or undefined (a method absent, a value undefined) is "
     f"'{NOT_EVALUABLE}'. Verdicts judge directions and orderings, not absolute values, "
     "except where a rule names a tolerance or an exact count."
 )
