@@ -15,7 +15,7 @@ from msgutil.config import (
     subset,
     validate,
 )
-from msgutil.experiment.cells import batches, cell_from_stem, cells
+from msgutil.experiment.cells import batches, budget_batch_sizes, cell_from_stem, cells
 from msgutil.experiment import sharing
 
 
@@ -129,6 +129,32 @@ def test_batches_partition_the_cells_evenly(per_batch):
     simulated = [len(sharing.groups(part)) for part in parts]
     assert max(simulated) <= per_batch and max(simulated) - min(simulated) <= 1
     assert len(parts) == -(-len(shared) // per_batch)
+
+
+def test_a_given_batch_size_replaces_cells_per_batch():
+    assert batches(validate({}), 7) == batches(validate({"compute": {"cells_per_batch": 7}}))
+    assert batches(validate({}), None) == batches(validate({}))
+
+
+# {root: (simulated cells, compute.cells_per_batch)}: 7 + 1 + 7 batches at their own sizes
+BUDGETED = {"a": (630, 100), "b": (20, 100), "c": (330, 50)}
+
+
+def test_a_budget_that_holds_every_root_at_its_own_size_keeps_them():
+    assert budget_batch_sizes(BUDGETED, 20, 5) == {"a": 100, "b": 100, "c": 50}
+    assert budget_batch_sizes(BUDGETED | {"empty": (0, 100)}, 20, 5)["empty"] == 100
+
+
+def test_a_tight_budget_gives_every_root_the_smallest_common_size_that_fits():
+    # 7 batches left: 165 cells make 4 + 1 + 2; 164 would make 4 + 1 + 3
+    assert budget_batch_sizes(BUDGETED, 12, 5) == {"a": 165, "b": 165, "c": 165}
+    # one batch per root
+    assert budget_batch_sizes(BUDGETED, 8, 5) == {"a": 630, "b": 630, "c": 630}
+
+
+def test_a_budget_below_one_batch_per_root_names_the_key_and_the_least_budget():
+    with pytest.raises(ConfigError, match=r"compute.job_budget: 7 jobs cannot hold .* which need at least 8"):
+        budget_batch_sizes(BUDGETED, 7, 5)
 
 
 def test_cell_stems_round_trip():

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from msgutil.config import ConfigError
 from msgutil.data.field import Field
 from msgutil.experiment import sharing
 from msgutil.files import atomic_path, read_yaml, write_json
@@ -72,16 +73,47 @@ def cells(config: dict) -> list[Cell]:
     return out
 
 
-def batches(config: dict) -> list[list[Cell]]:
-    """The cells of ``cells(config)`` in jobs of at most compute.cells_per_batch simulated cells.
+def shared_groups(config: dict) -> list[list[Cell]]:
+    """The cells of ``cells(config)`` in groups that share a trajectory (``sharing.groups``):
+    one cell of each group is simulated and the others derived."""
+    return sharing.groups(cells(config), config["experiment"]["custom_methods"])
 
-    The cells that share a trajectory (``sharing.groups``) stay in one batch, where one of
+
+def batches(config: dict, per_batch: int | None = None) -> list[list[Cell]]:
+    """The cells of ``cells(config)`` in jobs of at most ``per_batch`` (default
+    compute.cells_per_batch) simulated cells.
+
+    The cells that share a trajectory (``shared_groups``) stay in one batch, where one of
     them is simulated and the others derived; group i goes to batch i mod n (n the number
     of batches), so every batch mixes methods and the batches cost about the same.
     """
-    shared = sharing.groups(cells(config), config["experiment"]["custom_methods"])
-    n = -(-len(shared) // config["compute"]["cells_per_batch"])
+    shared = shared_groups(config)
+    n = -(-len(shared) // (per_batch or config["compute"]["cells_per_batch"]))
     return [[cell for group in shared[b::n] for cell in group] for b in range(n)]
+
+
+def budget_batch_sizes(roots: dict[str, tuple[int, int]], budget: int, other_jobs: int) -> dict[str, int]:
+    """{root: simulated cells per batch} under which the batches of ``roots`` ({root:
+    (simulated cells, compute.cells_per_batch)}) and ``other_jobs`` jobs number at most
+    ``budget`` (compute.job_budget): each root's own cells_per_batch where that fits, else
+    for every root the larger of its own and the smallest common size that fits.
+
+    Raises ConfigError naming compute.job_budget when one batch per root does not fit.
+    """
+    def jobs(size: int) -> int:
+        return sum(-(-simulated // max(per_batch, size)) for simulated, per_batch in roots.values())
+
+    slots = budget - other_jobs
+    low, high = 1, max((simulated for simulated, _ in roots.values()), default=1)
+    if jobs(high) > slots:
+        raise ConfigError(
+            f"config key compute.job_budget: {budget} jobs cannot hold the study and the frontier, which need "
+            f"at least {other_jobs + jobs(high)}: {other_jobs} besides their cells and one batch for each of "
+            f"their {jobs(high)} output roots with cells")
+    while low < high:  # the smallest size that fits (jobs(size) never grows with size)
+        mid = (low + high) // 2
+        low, high = (low, mid) if jobs(mid) <= slots else (mid + 1, high)
+    return {root: max(per_batch, low) for root, (_, per_batch) in roots.items()}
 
 
 def cell_from_stem(stem: str) -> Cell:
