@@ -157,6 +157,18 @@ def test_a_budget_below_one_batch_per_root_names_the_key_and_the_least_budget():
         budget_batch_sizes(BUDGETED, 7, 5)
 
 
+@pytest.mark.parametrize("value", [0, 2.5, "many"])
+def test_a_budget_is_a_positive_integer_or_null(value):
+    assert validate({})["compute"]["job_budget"] is None
+    with pytest.raises(ConfigError, match="compute.job_budget"):
+        validate({"compute": {"job_budget": value}})
+
+
+def test_a_point_may_not_set_the_budget():
+    with pytest.raises(ConfigError, match=r"study.points.p.compute.job_budget: the budget is the whole workflow's"):
+        study_points(base(points={"p": {"compute": {"job_budget": 10}}}))
+
+
 def test_cell_stems_round_trip():
     for cell in cells(validate({})):
         assert cell_from_stem(cell.stem) == cell

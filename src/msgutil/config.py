@@ -265,6 +265,9 @@ def _point(base: dict, name: str, overrides: dict, out_dir: str, seeds: int, exp
     (not merged: merging an empty mapping would keep the base's), validated, writing to out_dir."""
     if any(key in overrides for key in ("output", "study")):
         raise ConfigError(f"config key study.points.{name}: output and study are set by the study, not by a point")
+    if "job_budget" in (overrides.get("compute") or {}):
+        raise ConfigError(f"config key study.points.{name}.compute.job_budget: the budget is the whole workflow's, "
+                          "set it at the top level")
     point = deep_merge({k: v for k, v in base.items() if k != "study"}, overrides)
     point.setdefault("experiment", {}).update(experiment or {})
     point["output"] = {"dir": out_dir}

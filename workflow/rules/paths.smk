@@ -4,8 +4,13 @@
 # Stages: none (paths, read by the rule files).
 import os
 
-from msgutil.config import output_path, raster_path
-from msgutil.experiment.cells import batches, cells
+from msgutil.config import ConfigError, output_path, raster_path
+from msgutil.experiment.cells import (
+    batches,
+    budget_batch_sizes,
+    cells,
+    shared_groups,
+)
 
 
 def cell_sources(root):
@@ -80,7 +85,50 @@ def batch_config(root, batch):
     )
 
 
-BATCHES = {root: batches(cfg) for root, cfg in ROOTS.items()}
+def budget_other_jobs():
+    """The jobs of the targets study and frontier, together, that run as cluster jobs
+    besides the cell batches (the local rules, workflow/Snakefile, run where Snakemake
+    runs): for each study point and match candidate its field, fit_gp, calibrate and, on
+    a synthetic scene, scene; for each study point its point_statistics and
+    replication_report; for each frontier point its frontier_table and frontier_figure;
+    study_summary, environments_report, and match_environment and match_team where they
+    have candidates. A frontier root's own rules (frontier_thresholds, collect) are local.
+    """
+    own = [root for root in ROOTS if root != RESULTS and root not in FRONTIERS]
+    scenes = sum(ROOTS[root]["field"]["raster"] is None for root in own)
+    return (
+        3 * len(own)
+        + scenes
+        + 2 * len(STUDY_ROOTS)
+        + 2 * len(FRONTIER_POINTS)
+        + 2
+        + bool(CANDIDATE_ROOTS)
+        + bool(TEAM_CANDIDATE_ROOTS)
+    )
+
+
+def batch_sizes():
+    """{root: simulated cells per batch} for the output roots of study and frontier under
+    compute.job_budget (msgutil.experiment.cells.budget_batch_sizes), {} without one: the
+    default replication's batches, and every root's without a budget, follow
+    compute.cells_per_batch."""
+    budget = config["compute"]["job_budget"]
+    if budget is None:
+        return {}
+    roots = {
+        root: (len(shared_groups(cfg)), cfg["compute"]["cells_per_batch"])
+        for root, cfg in ROOTS.items()
+        if root != RESULTS
+    }
+    try:
+        return budget_batch_sizes(roots, budget, budget_other_jobs())
+    except ConfigError as err:
+        raise WorkflowError(f"invalid configuration: {err}")
+
+
+BATCH_SIZES = batch_sizes()
+BATCHES = {root: batches(cfg, BATCH_SIZES.get(root)) for root, cfg in ROOTS.items()}
+
 
 FIELD = output_path(config, "field")
 FIELD_PNG = f"{RESULTS}/field/field.png"

@@ -1,6 +1,7 @@
-# Cell jobs: one generated rule per batch of at most compute.cells_per_batch cells
-# (msgutil.experiment.cells.batches), each cell with its own JSON summary and step log,
-# for the roots in CELL_RULE_ROOTS (config.smk: only the default replication's when the
+# Cell jobs: one generated rule per batch of at most compute.cells_per_batch simulated
+# cells, or more under compute.job_budget (BATCH_SIZES in paths.smk;
+# msgutil.experiment.cells.batches), each cell with its own JSON summary and step log, for
+# the roots in CELL_RULE_ROOTS (config.smk: only the default replication's when the
 # command builds just the default target).
 # A cell is rerun through its batch (snakemake -f <cell json>); an interrupted
 # run resumes without redoing the batches that finished.

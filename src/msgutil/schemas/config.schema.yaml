@@ -392,6 +392,16 @@ properties:
         type: integer
         minimum: 1
         default: 100
+      job_budget:
+        description: >
+          At most this many cluster jobs for the targets study and frontier, together or
+          alone (the workflow profile for Slurm sets 400): where their cells would take
+          more batches than the budget leaves, every batch of their output roots holds up
+          to the same larger number of simulated cells, the smallest that fits. null keeps
+          compute.cells_per_batch. Results do not depend on it.
+        type: [integer, "null"]
+        minimum: 1
+        default: null
   frontier:
     description: >
       The load-accuracy frontier (target `frontier`): at each study point named in points,

@@ -13,6 +13,14 @@ jobs: 100
 # never sees a job finish without it. squeue forgets a job MinJobAge seconds after
 # it ends (Slurm's default 300 s is enough; keep it >= 300).
 slurm-status-command: squeue
+# At most 400 Slurm jobs for `study`, `frontier` or both (compute.job_budget in
+# config/README.md; the local rules are not Slurm jobs): their cells run in larger
+# batches where the budget needs it. A --config on the command line replaces this list,
+# so repeat the budget there, e.g.
+#   --config compute='{job_budget: 400}' study='{seeds: 50}'
+# or give the other settings in a --configfile.
+config:
+  - "compute={job_budget: 400}"
 # Rerun a failed job once (e.g. a node lost mid-job) before giving up.
 retries: 1
 # Wait this long for output files to appear on a shared file system.

@@ -1,0 +1,97 @@
+"""compute.job_budget: under the Slurm profile's budget the targets study and frontier plan
+at most that many cluster jobs, on the committed configuration and on one with twice the
+study points; without a budget every root keeps compute.cells_per_batch.
+
+A cluster job is a planned job whose rule is not a local rule (workflow/Snakefile's
+localrules run where Snakemake runs). The dry runs build study and frontier together:
+each alone plans a subset of those jobs. They pass the profile's own --config, so that
+they need no Slurm executor plugin.
+"""
+
+import re
+
+import pytest
+import yaml
+
+from test_pipeline import ROOT, planned_jobs, simulate_jobs, snakemake, workdir
+
+pytestmark = pytest.mark.pipeline
+
+PROFILE = ROOT / "workflow" / "profiles" / "slurm" / "config.yaml"
+COMMITTED = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
+
+
+def local_rules() -> set[str]:
+    """The rule names of workflow/Snakefile's localrules directive."""
+    text = (ROOT / "workflow" / "Snakefile").read_text()
+    block = re.search(r"^localrules:\n((?:[ \t]+.*\n)+)", text, re.M).group(1)
+    return {name.strip() for name in block.split(",") if name.strip()}
+
+
+def profile_config() -> list[str]:
+    """The profile's --config entries."""
+    return yaml.safe_load(PROFILE.read_text())["config"]
+
+
+def cluster_jobs(result) -> int:
+    local = local_rules()
+    return sum(n for rule, n in planned_jobs(result).items() if rule not in local)
+
+
+def twice_the_points(cwd) -> list[str]:
+    """--configfile arguments for the committed configuration with every study point twice,
+    the copy under the name <point>_twin."""
+    points = COMMITTED["study"]["points"]
+    twins = points | {f"{name}_twin": overrides for name, overrides in points.items()}
+    (cwd / "twice.yaml").write_text(yaml.safe_dump({"study": {"points": twins}}))
+    return ["--configfile", "config/config.yaml", "twice.yaml"]
+
+
+def simulate_rules(result) -> int:
+    """How many cell rules (simulate_<root>_<batch>) snakemake --list-rules lists."""
+    return sum(line.startswith("simulate_") for line in result.stdout.splitlines())
+
+
+def test_the_slurm_profile_sets_a_budget_of_400():
+    entries = dict(entry.split("=", 1) for entry in profile_config())
+    assert yaml.safe_load(entries["compute"]) == {"job_budget": 400}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("points", ["committed", "twice"])
+def test_study_and_frontier_plan_at_most_the_budget_of_cluster_jobs(tmp_path, points):
+    cwd = workdir(tmp_path)
+    configfiles = twice_the_points(cwd) if points == "twice" else []
+    result = snakemake(cwd, "-n", "--quiet", "rules", *configfiles, "--config", *profile_config(),
+                       "--", "study", "frontier")
+    jobs = cluster_jobs(result)
+    assert jobs <= 400, f"{jobs} cluster jobs, {simulate_jobs(planned_jobs(result))} of them cell batches"
+
+
+def test_without_a_budget_every_root_keeps_cells_per_batch(tmp_path):
+    # Batches of at most 100 simulated cells: the default replication's 105 in 2, each of
+    # the 18 study points' 630 (30 seeds) in 7, each of the 24 match candidates' 20 or 30
+    # in 1, and each of the 33 frontier roots' 330 in 4.
+    assert simulate_rules(snakemake(workdir(tmp_path), "--list-rules")) == 2 + 18 * 7 + 24 + 33 * 4
+
+
+@pytest.mark.slow
+def test_under_the_budget_every_root_but_the_default_has_larger_batches(tmp_path):
+    # The default replication keeps its 2; every other root's batches hold up to 165
+    # simulated cells (the smallest common size that fits): 4, 1 and 2 of them.
+    result = snakemake(workdir(tmp_path), "--list-rules", "--config", *profile_config())
+    assert simulate_rules(result) == 2 + 18 * 4 + 24 + 33 * 2
+
+
+@pytest.mark.parametrize("budget, message", [
+    ("250", "250 jobs cannot hold the study and the frontier, which need at least 287"),
+    ("0", "0 is less than the minimum of 1"),
+    ("many", "'many' is not of type 'integer', 'null'"),
+])
+def test_a_budget_that_cannot_hold_the_study_fails_before_any_job_naming_the_key(tmp_path, budget, message):
+    cwd = workdir(tmp_path)
+    result = snakemake(cwd, "--cores", "1", "--config", f"compute={{job_budget: {budget}}}", "--", "study",
+                       check=False)
+    assert result.returncode != 0
+    assert f"config key compute.job_budget: {message}" in result.stderr
+    assert not (cwd / "results").exists()
