@@ -130,6 +130,14 @@ BATCH_SIZES = batch_sizes()
 BATCHES = {root: batches(cfg, BATCH_SIZES.get(root)) for root, cfg in ROOTS.items()}
 
 
+def batch_runtime(root):
+    """The wall-time limit in minutes of a root's cell jobs: 30 for each 500 simulated cells
+    its batches may hold (100 default cells take 20 to 60 s on one core), so that the larger
+    batches of a job budget are not stopped by the cluster."""
+    size = BATCH_SIZES.get(root, ROOTS[root]["compute"]["cells_per_batch"])
+    return 30 * -(-size // 500)
+
+
 FIELD = output_path(config, "field")
 FIELD_PNG = f"{RESULTS}/field/field.png"
 GP = output_path(config, "gp")

@@ -26,7 +26,7 @@ for _root in CELL_RULE_ROOTS:
                 ENV
             threads: BLAS_THREADS
             resources:
-                runtime=30,
+                runtime=batch_runtime(_root),
             params:
                 config=batch_config(_root, _cells),
                 cells=[c.stem for c in _cells],

@@ -28,7 +28,8 @@ latency-wait: 60
 # Resources of every job unless set-resources says otherwise. One job is one
 # core (no rule declares threads). A cell job (up to a batch of about 100 cells)
 # takes 20 to 60 s on one core with a peak RSS near 250 MB, so 30 minutes and
-# 2 GB leave ample room on a slow or shared node.
+# 2 GB leave ample room on a slow or shared node. A cell job's own limit is 30 minutes
+# for each 500 simulated cells its batch may hold (the budget's batches can be larger).
 default-resources:
   # The site's partition (sbatch -p); replace with yours (`sinfo -s` lists them).
   slurm_partition: "normal"
