@@ -1,6 +1,7 @@
-# Cell jobs: one generated rule per batch of at most compute.cells_per_batch cells
-# (msgutil.experiment.cells.batches), each cell with its own JSON summary and step log,
-# for the roots in CELL_RULE_ROOTS (config.smk: only the default replication's when the
+# Cell jobs: one generated rule per batch of at most compute.cells_per_batch simulated
+# cells, or more under compute.job_budget (BATCH_SIZES in paths.smk;
+# msgutil.experiment.cells.batches), each cell with its own JSON summary and step log, for
+# the roots in CELL_RULE_ROOTS (config.smk: only the default replication's when the
 # command builds just the default target).
 # A cell is rerun through its batch (snakemake -f <cell json>); an interrupted
 # run resumes without redoing the batches that finished.
@@ -25,7 +26,7 @@ for _root in CELL_RULE_ROOTS:
                 ENV
             threads: BLAS_THREADS
             resources:
-                runtime=30,
+                runtime=batch_runtime(_root),
             params:
                 config=batch_config(_root, _cells),
                 cells=[c.stem for c in _cells],
