@@ -182,7 +182,7 @@ def test_control_points_at_always_or_never_load_are_left_out():
     utility = curve("reward", [0.0, 20.0, 40.0], [30.0, 10.0, 0.0], 1.0)
     only_at_ends = pd.concat([endpoints, utility, curve("distance", [0.0, 40.0, 40.0], [50.0, 5.0, 5.0], 1.0)])
     row = controls.compare(only_at_ends, "reward", "distance")
-    assert row["n_loads"] == 0 and math.isnan(row["difference"])
+    assert row["n_loads"] == 0 and math.isnan(row["difference"]) and row["statement"] == controls.NO_COMMON_LOAD
     assert set(controls.frontier_claims("p", controls.comparisons(only_at_ends))["verdict"]) == {"not evaluable"}
     inside = pd.concat([endpoints, utility, curve("distance", [20.0, 40.0], [15.0, 0.0], 1.0)])
     row = controls.compare(inside, "reward", "distance")
@@ -243,5 +243,5 @@ def test_the_environments_summary_counts_each_statement_and_names_the_told_ones(
                        curve("distance", [20.0, 40.0], [15.0, 0.0], 1.0)])
     lines = control_summary({"Here": {"frontier": table, "comparisons": controls.comparisons(table)},
                              "No frontier": {"frontier": None}})
-    assert lines == ["- Here: of 2 comparisons, 1 below, 1 without a common load; "
+    assert lines == ["- Here: of 2 comparisons, 1 below, 1 with no common load; "
                      "Reward below Distance-only (median of paired RMSE changes vs Always)."]

@@ -55,8 +55,7 @@ def _common_loads_table(found: pd.DataFrame) -> list[str]:
         by_error = rows.set_index("error")
         first = by_error.loc[errors[0]]
         span = "" if first["n_loads"] == 0 else f"{first['load_from']:.1f} to {first['load_to']:.1f}"
-        statements = [NO_COMMON_LOAD if by_error.loc[e, "n_loads"] == 0 else by_error.loc[e, "statement"]
-                      for e in errors]
+        statements = [by_error.loc[e, "statement"] for e in errors]
         lines.append(f"| {DISPLAY_NAMES.get(method, method)} | {DISPLAY_NAMES.get(control, control)} | "
                      f"{int(first['n_loads'])} | {span} | " + " | ".join(statements) + " |")
     return lines
@@ -77,25 +76,26 @@ CLAIMS_INTRO = ("Claims (no paper value; estimate: distance-only's error minus t
                 "its interval: the same mean of the CI gaps, not a 95% CI):")
 
 
-NO_COMMON_LOAD = "without a common load"
+COUNTED_ORDER = (controls.BELOW, controls.NOT_BELOW, controls.EQUIVALENT, controls.MIXED, controls.UNTOLD,
+                 controls.NO_COMMON_LOAD)
+COUNTED = {controls.NO_COMMON_LOAD: "with no common load"}  # a statement as the summary counts it
 
 
 def control_summary(environments: dict) -> list[str]:
     """One line per environment with a frontier: how many utility x control x reading
     comparisons fall under each statement (``controls.compare``; "cannot be told" counted
-    apart from those without a common load), naming those that are told."""
+    apart from those with no common load), naming those that are told."""
     lines = []
     for title, env in environments.items():
         if env["frontier"] is None:
             continue
         found = env["comparisons"]
-        statement = found["statement"].where(found["n_loads"] > 0, NO_COMMON_LOAD)
-        counts = statement.value_counts()
-        said = ", ".join(f"{counts[s]} {s}" for s in (controls.BELOW, controls.NOT_BELOW, controls.EQUIVALENT,
-                                                     controls.MIXED, controls.UNTOLD, NO_COMMON_LOAD) if s in counts)
+        counts = found["statement"].value_counts()
+        said = ", ".join(f"{counts[s]} {COUNTED.get(s, s)}" for s in COUNTED_ORDER if s in counts)
         told = [f"{DISPLAY_NAMES.get(r.method, r.method)} {r.statement} "
                 f"{DISPLAY_NAMES.get(r.control, r.control)} ({controls.READINGS[r.error]})"
-                for r in found.itertuples() if r.statement not in (controls.UNTOLD, controls.EQUIVALENT)]
+                for r in found.itertuples()
+                if r.statement not in (controls.UNTOLD, controls.EQUIVALENT, controls.NO_COMMON_LOAD)]
         lines.append(f"- {title}: " + (f"of {len(found)} comparisons, {said}" if said else "no comparisons")
                      + (f"; {'; '.join(told)}." if told else "."))
     return lines

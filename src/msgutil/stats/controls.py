@@ -19,8 +19,8 @@ control's upper bound minus the method's lower bound]: it holds every difference
 allow. The statement over the curve: *equivalent within ±δ* if the gap lies strictly within
 (-δ, δ) at every common load (δ: config ``statistics.margins.rmse_pct``); otherwise *below*
 if it is below somewhere and above nowhere, *not below* if it is above somewhere and below
-nowhere, *mixed* if both, *cannot be told* if the CIs overlap at every common load (or there
-is none). ``seeds_needed`` keeps every point's estimates and shrinks each CI as 1/√n
+nowhere, *mixed* if both, *cannot be told* if the CIs overlap at every common load, and *no
+common load* if the curves share none. ``seeds_needed`` keeps every point's estimates and shrinks each CI as 1/√n
 (``msgutil.stats.margins``): the seeds at which the CIs would come apart at some load or
 every gap would fall within ±δ. ``error`` names the error column (one per RMSE reading,
 e.g. ``rmse_change_pct``); its CI columns are ``<stem>_ci_low``/``_ci_high`` for ``<stem>_pct``.
@@ -52,6 +52,7 @@ CONTROLS = ("distance", "random")
 ENDPOINTS = ("always", "never")
 BELOW, NOT_BELOW, MIXED, UNTOLD = "below", "not below", "mixed", "cannot be told"
 EQUIVALENT = "equivalent"
+NO_COMMON_LOAD = "no common load"
 # The RMSE readings of a frontier table (``frontier.ERROR_COLUMNS``): error column -> what it is.
 READINGS = {
     ERROR_COLUMNS["median"][0]: "median of paired RMSE changes vs Always",
@@ -62,7 +63,7 @@ READINGS = {
 READING_NAMES = {column: name for name, (column, _, _) in ERROR_COLUMNS.items()}  # as claims.csv's reading
 CLAIM = "beats_distance_equal_load"
 VERDICT_OF = {BELOW: DIRECTION_HOLDS, NOT_BELOW: CONTRADICTED, EQUIVALENT: NEGLIGIBLE, MIXED: INCONCLUSIVE,
-              UNTOLD: INCONCLUSIVE}
+              UNTOLD: INCONCLUSIVE, NO_COMMON_LOAD: NOT_EVALUABLE}
 
 
 def ci_columns(error: str) -> tuple[str, str]:
@@ -114,7 +115,7 @@ def compare(table: pd.DataFrame, method: str, control: str, error: str = "rmse_c
            "load_from": math.nan, "load_to": math.nan, "difference": math.nan,
            "difference_low": math.nan, "difference_high": math.nan, "largest_gap": math.nan,
            "margin": math.nan if margin is None else margin, "n_seeds": math.nan if n_seeds is None else n_seeds,
-           "seeds_needed": math.nan, "statement": UNTOLD}
+           "seeds_needed": math.nan, "statement": NO_COMMON_LOAD}
     if mine.empty or theirs.empty:
         return out
     load = mine["attempted_mean"].to_numpy(dtype=float)
@@ -217,7 +218,7 @@ def frontier_claims(point: str, found: pd.DataFrame) -> pd.DataFrame:
         if r["control"] != "distance":
             continue
         reading = READING_NAMES.get(r["error"], r["error"])
-        level = VERDICT_OF[r["statement"]] if r["n_loads"] else NOT_EVALUABLE
+        level = VERDICT_OF[r["statement"]]
         rows.append({
             "point": point, "claim": f"{CLAIM}_{r['method']}{READING_SUFFIX[reading]}", "parent": CLAIM,
             "description": f"{_name(r['method'])} beats distance-only at equal load ({READINGS[r['error']]})",
