@@ -2,6 +2,7 @@
 
 import os
 import re
+import shlex
 import shutil
 import subprocess
 from pathlib import Path
@@ -10,6 +11,7 @@ import pandas as pd
 import pytest
 import yaml
 
+import browser
 from markdown_text import rough_edges
 from msgutil.data.field import Field
 
@@ -302,3 +304,40 @@ def test_tiny_study_frontier_end_points(tiny_study):
     assert set(claims["verdict"]) <= {"direction holds", "negligible", "inconclusive", "contradicted", "not evaluable"}
     found = pd.read_csv(tiny_study / STUDY_OUT / "default/stats/frontier_comparisons.csv")
     assert set(found["control"]) == {"distance", "random"} and (found["margin"] == 1.84).all()
+
+
+def documented_report_command(name: str) -> list[str]:
+    """The arguments after ``snakemake`` of the report command of docs/usage.md that writes ``name``."""
+    text = (ROOT / "docs" / "usage.md").read_text()
+    line = next(line for line in text.splitlines() if line.startswith(f"snakemake --report {name}"))
+    return shlex.split(line)[1:]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("run, name, config, views", [
+    ("small", "report.html", SMALL, [
+        (None, None, "This workflow replicates"),
+        ("Table I", "tables/comms.csv", "Table I of the paper"),
+        ("Replication", "replication.md", "The replication report puts the paper's reported numbers"),
+        ("Network load", "cumulative_load.png", "Cumulative attempted transmissions"),
+    ]),
+    ("study", "study.html", STUDY, [
+        (None, None, "The study target repeats the replication"),
+        ("Study", "claims_map.png", "The claims map: one row per estimand"),
+        ("Study", "study.md", "The study report. It opens with a one-screen summary"),
+        ("Frontier", "environments.md", "The replication in each environment"),
+        ("Frontier", "default/figures/frontier.png", "The load-accuracy frontier at one study point"),
+    ]),
+])
+def test_the_html_report_shows_its_results_with_captions(run, name, config, views, request, tmp_path):
+    """The documented report command, opened in headless Chromium as a reader would: the
+    front page and each result's details are drawn (not blank) and show their caption."""
+    cwd = request.getfixturevalue("small_runs")["2"] if run == "small" else request.getfixturevalue("tiny_study")
+    snakemake(cwd, *config, *documented_report_command(name))
+    report = cwd / name
+    for k, (category, file, caption) in enumerate(views):
+        shown, pixels = browser.view(report, tmp_path / f"view{k}", category, file)
+        assert not browser.blank(pixels), (category, file)
+        assert caption in shown, (category, file)
+        if file is not None:
+            assert file in shown

@@ -2,7 +2,8 @@
 # .ci/run installs the package into .venv as the README says, reruns the default
 # replication, compares it with the committed results, lints the workflow,
 # builds the Snakemake report and runs the tests. No system packages are
-# needed: the rule graph figure is drawn with matplotlib, not Graphviz.
+# needed: the rule graph figure is drawn with matplotlib, not Graphviz, and the
+# report test uses the runner's Google Chrome.
 name: CI
 
 on:
