@@ -74,3 +74,16 @@ def test_docstrings_cite_headings_of_the_interpretations():
                 cited[" ".join(name.split())] = path.name
     assert len(cited) >= 3
     assert not {h: f for h, f in cited.items() if h not in headings}
+
+
+def test_code_and_user_docs_cite_no_issue_numbers():
+    """Comments and docs say what and why; the history of the work is CHANGELOG.md's."""
+    sources = [*USER_DOCS, *(ROOT / "src" / "msgutil").rglob("*.py"), *(ROOT / "src" / "msgutil").rglob("*.yaml"),
+               *(ROOT / "workflow").rglob("*.smk"), *(ROOT / "workflow").rglob("*.py"),
+               *(ROOT / "workflow").rglob("*.rst"), *(ROOT / "workflow").rglob("*.yaml"),
+               ROOT / "workflow" / "Snakefile", ROOT / "Snakefile", ROOT / ".ci" / "run",
+               *(ROOT / "tests").glob("*.py"), *(ROOT / "prototypes").rglob("*.md"),
+               *(ROOT / "prototypes").rglob("*.py"), ROOT / "config" / "config.yaml"]
+    cited = [f"{path.relative_to(ROOT)}: {m.group(0)}" for path in sources
+             for m in re.finditer(r"\bissues? #?\d+", path.read_text(), flags=re.I)]
+    assert len(sources) > 100 and not cited
