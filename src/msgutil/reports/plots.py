@@ -309,11 +309,11 @@ def threshold_histogram(utilities: dict, thresholds: dict, stem) -> tuple[Path, 
         return _save(fig, stem)
 
 
-FRONTIER_LABELS = {  # RMSE reading (stats.frontier.ERROR_COLUMNS) -> its axis label
-    "median": "Median of paired RMSE changes vs Always (%)",
-    "mean": "Change of the mean RMSE vs Always (%)",
-    "field_median": "Median of paired field-RMSE changes vs Always (%, added reading)",
-    "field_mean": "Change of the mean field RMSE vs Always (%, added reading)",
+FRONTIER_LABELS = {  # RMSE reading (stats.frontier.ERROR_COLUMNS) -> its axis label, two lines to fit a panel
+    "median": "Median of paired RMSE changes\nvs Always (%)",
+    "mean": "Change of the mean RMSE\nvs Always (%)",
+    "field_median": "Median of paired field-RMSE changes\nvs Always (%, added reading)",
+    "field_mean": "Change of the mean field RMSE\nvs Always (%, added reading)",
 }
 
 
