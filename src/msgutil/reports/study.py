@@ -13,9 +13,8 @@ from __future__ import annotations
 import json
 import math
 
-import pandas as pd
-
 import numpy as np
+import pandas as pd
 
 from msgutil.stats import claims as cl, margins as mg
 from msgutil.stats.analysis import format_number
@@ -96,8 +95,8 @@ def _claim_section(claim: str, rows: pd.DataFrame, reported: dict) -> list[str]:
 
 
 def _negligible_bearing(row) -> str:
-    return "supports" if cl.bearing(cl.NEGLIGIBLE, int(row["side"]), bool(row["strict"])) == cl.SUPPORTS \
-        else "contradicts"
+    """What a negligible verdict would say of the claim of a claims row: supports or contradicts."""
+    return cl.bearing(cl.NEGLIGIBLE, int(row["side"]), bool(row["strict"]))
 
 
 def _judged(claims: pd.DataFrame) -> pd.DataFrame:
@@ -113,7 +112,7 @@ def _undecided_seeds(rows: pd.DataFrame) -> str:
     return f"; {span} seeds would decide"
 
 
-def _summary(claims: pd.DataFrame, reported: dict) -> list[str]:
+def _summary(claims: pd.DataFrame) -> list[str]:
     """One line per estimand of the paper's metric: where it is supported, negligible, contradicted
     and undecided, and how many seeds would decide the undecided."""
     lines = ["## In one screen", "",
@@ -149,7 +148,7 @@ def _mapping(claims: pd.DataFrame) -> list[str]:
     """What a negligible verdict means for each claim, from its direction."""
     lines = ["What *negligible* means for each claim (from the claim's direction):", ""]
     first = claims.drop_duplicates("claim")
-    supports = [r.claim for r in first.itertuples() if r.side != 0 and _negligible_bearing(r._asdict()) == "supports"]
+    supports = [r.claim for r in first.itertuples() if r.side != 0 and _negligible_bearing(r._asdict()) == cl.SUPPORTS]
     contradicts = [r.claim for r in first.itertuples() if r.side != 0 and r.claim not in supports]
     lines.append("- supports the claim (a \"does not worsen\" claim: no worsening beyond δ): "
                  + (", ".join(f"`{c}`" for c in supports) or "no claim"))
@@ -341,7 +340,7 @@ def study_markdown(claims: pd.DataFrame, tables_ci: dict, matched: list, reporte
         "![Claims map](figures/claims_map.png)",
         "",
     ]
-    lines += _summary(claims, reported)
+    lines += _summary(claims)
     lines += ["## Verdicts", ""]
     lines += [f"- **{level}**: {rule};" for level, rule in LEVEL_RULES.items()]
     lines += ["", "The direction-only rules of the replication report are kept as a secondary column.", ""]

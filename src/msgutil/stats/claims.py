@@ -95,8 +95,6 @@ def bearing(level: str, side: int, strict: bool) -> str:
     """What verdict ``level`` says of the paper's claim (module docstring)."""
     if level == NEGLIGIBLE:
         return SUPPORTS if side < 0 and not strict else CONTRADICTS
-    if side == 0:
-        return SUPPORTS if level == REPRODUCED else BEARING_OF[level]
     return BEARING_OF[level]
 
 

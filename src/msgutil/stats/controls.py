@@ -175,7 +175,7 @@ def statement_text(row: dict, max_load: float) -> str:
         return (f"- {m} against {c}, {reading}: the curves share no load other than Always's or Never's, "
                 "so they cannot be compared.")
     n = row["n_loads"]
-    loads = (f"at {n} load{'s' if n > 1 else ''} of {c}'s curve" if n > 1 else f"at one load of {c}'s curve") + (
+    loads = (f"at {n} loads of {c}'s curve" if n > 1 else f"at one load of {c}'s curve") + (
         f" ({row['load_from']:.1f} to {row['load_to']:.1f} attempted transmissions of {max_load:g})"
         if row["load_from"] != row["load_to"] else f" ({row['load_from']:.1f} attempted transmissions of {max_load:g})")
     said = {

@@ -63,12 +63,13 @@ def _row(method: str, own: pd.DataFrame, always: pd.DataFrame, boot: inference.S
         **dict(zip(("attempted_ci_low", "attempted_ci_high"), inference.percentile_ci(load, load_draws))),
     }
     both = pd.concat([own, always])
+    pairs = {} if method == "always" else {metric: rmse_pairs(both, metric) for metric, _ in READING_PARTS.values()}
     for reading, (column, low, high) in ERROR_COLUMNS.items():
         metric, statistic = READING_PARTS[reading]
         if method == "always":  # Always against itself: no change
             error, error_draws = 0.0, np.zeros(len(boot.draws))
         else:
-            error, error_draws = inference.rmse_change(rmse_pairs(both, metric), statistic, boot)
+            error, error_draws = inference.rmse_change(pairs[metric], statistic, boot)
         row |= {column: error, **dict(zip((low, high), inference.percentile_ci(error, error_draws)))}
     return row | {"n_cells": len(own)}
 

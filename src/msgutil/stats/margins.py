@@ -47,7 +47,8 @@ def _scale(distance: np.ndarray, width: np.ndarray) -> np.ndarray:
 
 
 def scale_excluding_zero(estimate, low, high) -> np.ndarray:
-    """The largest s < which the CI estimate ± s (half-widths) excludes 0; 0 for an estimate of 0."""
+    """The factor s such that the CI with its half-widths times any factor below s excludes 0; 0 for an
+    estimate of 0."""
     estimate, low, high = (np.asarray(x, dtype=float) for x in (estimate, low, high))
     above = _scale(np.maximum(estimate, 0.0), estimate - low)
     below = _scale(np.maximum(-estimate, 0.0), high - estimate)
@@ -55,7 +56,8 @@ def scale_excluding_zero(estimate, low, high) -> np.ndarray:
 
 
 def scale_within(estimate, low, high, margin: float) -> np.ndarray:
-    """The largest s < which the scaled CI lies strictly within (−margin, margin); 0 if |estimate| >= margin."""
+    """The factor s such that the CI with its half-widths times any factor below s lies strictly within
+    (−margin, margin); 0 if |estimate| >= margin."""
     estimate, low, high = (np.asarray(x, dtype=float) for x in (estimate, low, high))
     room_up, room_down = np.maximum(margin - estimate, 0.0), np.maximum(margin + estimate, 0.0)
     s = np.minimum(_scale(room_up, high - estimate), _scale(room_down, estimate - low))
