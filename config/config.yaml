@@ -96,10 +96,15 @@ compute:
   job_budget: null          # at most this many cluster jobs for study and frontier (workflow/profiles/slurm: 400)
 
 frontier:                   # `snakemake --cores 2 frontier`: thresholds swept at these points
-  percentiles: [0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 95]   # 0 means T = 0 (send all)
+  percentiles: [0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 95, 99, 100]   # 0: T = 0 (send all); 100: largest finite utility
   methods: [action, ego_reward, reward]
-  points: [default, jasper_reservoir, team_matched]
+  points: [default, jasper_reservoir, team_matched, gp_l40]
   random_probabilities: [1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05]   # p runs in root p<100 (1 - p)>
+  dense_controls:           # more control settings, in root <point>/frontier/controls (devices of the frontier only)
+    distance_percentiles: [2.5, 5, 7.5, 12.5, 15, 17.5, 22.5, 25, 27.5, 32.5, 35, 37.5, 42.5, 45, 47.5, 52.5, 55,
+                           57.5, 62.5, 65, 67.5, 72.5, 75, 77.5, 82.5, 85, 87.5, 92.5, 97.5]
+    send_at_atom: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]   # distance at its atom U = 1/2, sending with this probability
+    random_probabilities: [0.95, 0.85, 0.75, 0.65, 0.55, 0.45, 0.35, 0.25, 0.15]
 
 study:                      # `snakemake --cores 2 study`: each point is a whole replication
   dir: results/study

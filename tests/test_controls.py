@@ -12,6 +12,7 @@ from msgutil.config import BUILTIN_METHODS, ConfigError, frontier_roots, study_p
 from msgutil.experiment.cells import calibrated_controls, cells, control_methods
 from msgutil.sim.controls import CONTROL_NAMES, CONTROLS, family, random_name, random_probability
 from msgutil.sim.mission import MissionSpec, run_mission
+from msgutil.sim.streams import stream
 from msgutil.sim.utility import UTILITIES, get_utility, threshold_for
 from msgutil.stats import controls
 
@@ -94,7 +95,7 @@ def test_controls_are_in_the_cell_grid_without_handshake():
 def test_frontier_roots_map_each_probability_to_the_percentile_100_times_1_minus_p():
     cfg = validate({"frontier": {"percentiles": [0, 50], "random_probabilities": [0.5, 0.25], "points": ["default"]}})
     roots = frontier_roots(cfg, study_points(cfg))
-    by_pct = {pct: c["experiment"] for _, pct, c in roots.values()}
+    by_pct = {pct: c["experiment"] for _, pct, c in roots.values() if pct is not None}
     assert sorted(by_pct) == [0, 50, 75]
     assert control_methods({"experiment": by_pct[50]}) == ["distance", "random_p50"]
     assert control_methods({"experiment": by_pct[0]}) == ["distance"]
@@ -245,3 +246,41 @@ def test_the_environments_summary_counts_each_statement_and_names_the_told_ones(
                              "No frontier": {"frontier": None}})
     assert lines == ["- Here: of 2 comparisons, 1 below, 1 with no common load; "
                      "Reward below Distance-only (median of paired RMSE changes vs Always)."]
+
+
+def test_the_frontier_controls_root_holds_the_dense_control_settings():
+    cfg = validate({"frontier": {"points": ["default"], "dense_controls": {
+        "distance_percentiles": [42.5], "send_at_atom": [0.25, 0.5], "random_probabilities": [0.85]}}})
+    roots = frontier_roots(cfg, study_points(cfg))
+    point, pct, root = roots["results/study/default/frontier/controls"]
+    assert (point, pct) == ("results/study/default", None)
+    assert root["experiment"]["methods"] == ["distance_q42.5", "distance_a25", "distance_a50"]
+    assert control_methods(root) == ["random_p85"] and root["experiment"]["handshake"] == [False]
+    assert {family(m) for m in root["experiment"]["methods"]} == {"distance"}
+    none = validate({"frontier": {"points": ["default"]}, "experiment": {"controls": []}})
+    assert not any(pct is None for _, pct, _ in frontier_roots(none, study_points(none)).values())
+
+
+ATOM = 0.5  # p_success(r): distance's U when every teammate is believed at or beyond r (eq. 13)
+
+
+@pytest.mark.parametrize("seed", SEEDS)
+def test_distance_at_its_atom_sends_there_with_its_probability_and_above_it_always(seed):
+    plain = run("distance", seed, ATOM)  # the paper's rule at T = 1/2: U >= 1/2 always, every message sent
+    assert plain.summary["attempted"] == run("always", seed).summary["attempted"]
+    nothing_at_atom = run("distance", seed, math.nextafter(ATOM, 1.0))
+    assert run("distance_a0", seed, ATOM).steps == nothing_at_atom.steps
+    assert run("distance_a100", seed, ATOM).steps == plain.steps
+    half = run("distance_a50", seed, ATOM)
+    at_atom = [s for s in half.steps if s["utility"] == ATOM]
+    assert at_atom and any(s["utility"] > ATOM for s in half.steps)
+    for s in half.steps:  # above the atom: sent; at it: sent iff its own draw is below s
+        draw = stream(seed, "atom_control", s["step"], s["robot"]).random()
+        assert s["sent"] == (s["utility"] > ATOM or draw < 0.5)
+    assert get_utility("distance_a50") is get_utility("distance_q42.5") is CONTROLS["distance"]
+
+
+def test_the_frontiers_distance_settings_are_reserved_names():
+    for name in ("distance_q42", "distance_a50"):
+        with pytest.raises(ConfigError, match=rf"experiment\.custom_methods\.{name}: the name is taken"):
+            validate({"experiment": {"custom_methods": {name: "math:sqrt"}}})

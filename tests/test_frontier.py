@@ -7,6 +7,7 @@ import pandas as pd
 import pytest
 
 from msgutil.experiment import cells as experiment
+from msgutil.numerics import snap
 from msgutil.stats import frontier
 from msgutil.stages import calibration as pipeline
 
@@ -114,3 +115,36 @@ def test_frontier_thresholds_are_percentiles_and_zero_at_percentile_zero(tmp_pat
     p0 = experiment.read_thresholds(tmp_path / "p0.yaml")
     assert p50 == {"reward": 3.0, "ego_reward": 30.0}
     assert p0 == {"reward": 0.0, "ego_reward": 0.0}
+
+
+def test_the_controls_root_thresholds_distance_at_its_percentiles_and_its_atom(tmp_path):
+    # distance's calibration utilities: 4 of 10 at the atom 0.5, the others above it
+    distance = [0.5, 0.5, 0.5, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95, 0.99]
+    utilities = pd.DataFrame({"quantile_set": "extrema", "utility": ["distance"] * 10 + ["reward"] * 2,
+                              "value": distance + [1.0, 2.0]})
+    csv = tmp_path / "utilities.csv"
+    utilities.to_csv(csv, index=False)
+    settings = ["distance_q70", "distance_a25", "random_p85"]
+    pipeline.frontier_thresholds(csv, None, tmp_path / "controls.yaml", settings)
+    thresholds = experiment.read_thresholds(tmp_path / "controls.yaml")
+    assert thresholds == {"distance_q70": snap(float(np.percentile(distance, 70))), "distance_a25": 0.5}
+    # at the atom with s = 0.25 it sends, in expectation, the 6 above plus a quarter of the 4 at it:
+    # 7 of 10 calibration utilities, so the setting sits at their 30th percentile
+    percentile_of = pipeline.read_yaml(tmp_path / "controls.yaml")["percentile_of"]
+    assert percentile_of == {"distance_q70": 70, "distance_a25": 30.0, "random_p85": 15.0}
+
+
+def test_the_dense_control_settings_are_distance_and_random_rows_at_their_percentiles():
+    sweep = {0: cells("action", SEEDS, [120] * 4, [1.0, 2.0, 4.0, 8.0]),
+             None: pd.concat([cells("distance_a25", SEEDS, [90] * 4, [1.0, 2.0, 4.0, 8.0]),
+                              cells("distance_q70", SEEDS, [30] * 4, [1.5, 3.0, 6.0, 12.0]),
+                              cells("random_p85", SEEDS, [100] * 4, [1.0, 2.0, 4.0, 8.0])])}
+    thresholds = {0: {"action": 0.0}, None: {"distance_a25": 0.5, "distance_q70": 0.8}}
+    percentile_of = {0: {}, None: {"distance_a25": 30.0, "distance_q70": 70, "random_p85": 15.0}}
+    table = frontier.frontier_table(POINT, sweep, thresholds, 200, 0, percentile_of)
+    rows = table.set_index(["method", "percentile"])
+    assert rows.loc[("distance", 30.0), "threshold"] == 0.5 and rows.loc[("distance", 30.0), "send_at_atom"] == 0.25
+    assert rows.loc[("distance", 70.0), "threshold"] == 0.8 and np.isnan(rows.loc[("distance", 70.0), "send_at_atom"])
+    assert rows.loc[("distance", 70.0), "rmse_change_pct"] == pytest.approx(50.0)
+    assert rows.loc[("random", 15.0), "threshold"] == pytest.approx(0.15)
+    assert rows.loc[("random", 15.0), "attempted_mean"] == 100

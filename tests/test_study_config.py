@@ -101,7 +101,8 @@ def test_frontier_roots_sweep_the_percentile_at_each_named_point():
                     "frontier": {"points": ["a"], "percentiles": [0, 50], "methods": ["action"],
                                  "random_probabilities": [1.0, 0.5]}})
     roots = frontier_roots(cfg, study_points(cfg))
-    assert list(roots) == ["results/study/a/frontier/p0", "results/study/a/frontier/p50"]
+    assert list(roots) == ["results/study/a/frontier/p0", "results/study/a/frontier/p50",
+                           "results/study/a/frontier/controls"]
     point, pct, sweep = roots["results/study/a/frontier/p50"]
     assert (point, pct) == ("results/study/a", 50)
     assert sweep["thresholds"]["percentile"] == 50

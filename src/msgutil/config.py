@@ -208,8 +208,9 @@ def _check_custom_methods(exp: dict) -> None:
     """Every experiment.custom_methods entry: a free name that imports to a callable."""
     for name, spec in exp["custom_methods"].items():
         key = f"config key experiment.custom_methods.{name}"
-        if name in BUILTIN_METHODS or name.startswith("random_p"):
-            raise ConfigError(f"{key}: the name is taken by a built-in method ({', '.join(BUILTIN_METHODS)}, random_p<..>)")
+        if name in BUILTIN_METHODS or name.startswith(("random_p", "distance_q", "distance_a")):
+            raise ConfigError(f"{key}: the name is taken by a built-in method ({', '.join(BUILTIN_METHODS)}, "
+                              "random_p<..>, distance_q<..>, distance_a<..>)")
         fresh, start = spec.partition(":")[0] not in sys.modules, time.perf_counter()
         try:
             obj = import_object(spec)
@@ -312,38 +313,61 @@ def study_points(config: dict) -> dict:
 
 def frontier_roots(config: dict, points: dict) -> dict:
     """{frontier root: (point root, percentile, configuration)} for every point of
-    frontier.points and every percentile; each configuration is the point's with the
+    frontier.points: a root per percentile, whose configuration is the point's with the
     threshold percentile set, the frontier's methods, the point's distance control and
     custom methods, and no handshake. The random control's probability p runs in the root
     of percentile 100 (1 - p) (frontier.random_probabilities); a percentile that only a
-    probability gives has a root with the random control alone."""
+    probability gives has a root with the random control alone. With the point's controls,
+    root ``controls`` (percentile None) holds frontier.dense_controls: distance-only at
+    more percentiles (distance_q<pct>) and at its atom (distance_a<100 s>), and more random
+    probabilities (``msgutil.sim.controls``)."""
+    from msgutil.sim.controls import distance_atom_name, distance_percentile_name  # noqa: PLC0415 - it imports this module
+
     frontier = config["frontier"]
     unknown = sorted(set(frontier["points"]) - set(points))
     if unknown:
         raise ConfigError(f"config key frontier.points: {unknown} are not study points ({', '.join(points)})")
     swept = {float(pct): pct for pct in frontier["percentiles"]}
     by_probability = {round(100 * (1 - p), 6): p for p in frontier["random_probabilities"]}
+    dense = frontier["dense_controls"]
     out = {}
     for name in frontier["points"]:
         point = points[name]
         root = point["output"]["dir"]
+        controls = point["experiment"]["controls"]
         for key in sorted(set(swept) | set(by_probability)):
             pct = swept.get(key, key)
-            cfg = copy.deepcopy(point)
-            exp = cfg["experiment"]
             thresholds = key in swept
-            random = key in by_probability and "random" in exp["controls"]
-            cfg["thresholds"]["percentile"] = pct
-            exp |= {
+            random = key in by_probability and "random" in controls
+            out[f"{root}/frontier/p{pct:g}"] = (root, pct, _frontier_config(point, pct, {
                 "methods": list(frontier["methods"]) if thresholds else [],
-                "handshake": [False],
-                "controls": [c for c in exp["controls"] if (c == "distance" and thresholds) or (c == "random" and random)],
+                "controls": [c for c in controls if (c == "distance" and thresholds) or (c == "random" and random)],
                 "random_probabilities": [by_probability[key]] if random else [],
-                "custom_methods": exp["custom_methods"] if thresholds else {},
-            }
-            cfg["output"]["dir"] = f"{root}/frontier/p{pct:g}"
-            out[cfg["output"]["dir"]] = (root, pct, cfg)
+                "custom_methods": point["experiment"]["custom_methods"] if thresholds else {},
+            }, f"{root}/frontier/p{pct:g}"))
+        distance = [distance_percentile_name(p) for p in dense["distance_percentiles"]]
+        distance += [distance_atom_name(s) for s in dense["send_at_atom"]]
+        settings = {
+            "methods": distance if "distance" in controls else [],
+            "controls": ["random"] if "random" in controls and dense["random_probabilities"] else [],
+            "random_probabilities": list(dense["random_probabilities"]) if "random" in controls else [],
+            "custom_methods": {},
+        }
+        if settings["methods"] or settings["controls"]:
+            out[f"{root}/frontier/controls"] = (root, None, _frontier_config(point, None, settings,
+                                                                             f"{root}/frontier/controls"))
     return out
+
+
+def _frontier_config(point: dict, percentile: float | None, experiment: dict, out_dir: str) -> dict:
+    """A frontier root's configuration: the point's, with ``experiment``'s keys, no handshake,
+    the threshold percentile (None: the point's) and output.dir ``out_dir``."""
+    cfg = copy.deepcopy(point)
+    if percentile is not None:
+        cfg["thresholds"]["percentile"] = percentile
+    cfg["experiment"] |= experiment | {"handshake": [False]}
+    cfg["output"]["dir"] = out_dir
+    return cfg
 
 
 def match_candidates(config: dict) -> dict:

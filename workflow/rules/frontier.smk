@@ -3,8 +3,9 @@
 # percentile is a root <point>/frontier/p<pct> whose cells (generated rules in
 # simulate.smk) reuse the point's field and GP; Always and Never are the point's own.
 # The controls ride along: distance at every percentile, random with probability p in
-# the root of percentile 100 (1 - p) (msgutil.config.frontier_roots); frontier_table also
-# writes the frontier claims (msgutil.stats.controls).
+# the root of percentile 100 (1 - p), and the dense control settings in the root
+# <point>/frontier/controls (msgutil.config.frontier_roots); frontier_table also writes the
+# frontier claims (msgutil.stats.controls).
 # Stages: frontier_thresholds (msgutil.stages.calibration), frontier_table, frontier_figure,
 # environments_report (msgutil.stages.outputs; msgutil.stats.frontier, msgutil.reports.environments).
 
@@ -23,6 +24,7 @@ rule frontier_thresholds:
         mem_mb=500,
     params:
         percentile=lambda w: FRONTIERS[w.root][1],
+        methods=lambda w: frontier_settings(w.root),
     script:
         "../scripts/frontier_thresholds.py"
 

@@ -9,7 +9,8 @@ ROOT_NAMES |= {
     root: f"match_team_{name}" for name, root in TEAM_CANDIDATE_ROOTS.items()
 }
 ROOT_NAMES |= {
-    root: f"{ROOT_NAMES[point]}_frontier_p{pct:g}".replace(".", "_")
+    root: f"{ROOT_NAMES[point]}_frontier_"
+    + ("controls" if pct is None else f"p{pct:g}".replace(".", "_"))
     for root, (point, pct, _) in FRONTIERS.items()
 }
 FRONTIER_POINTS = [
@@ -22,6 +23,7 @@ ENVIRONMENT_TITLES = {
     "team_matched": "Synthetic scene matched to the paper's Always and Never rows",
     "jasper_ridge": "Jasper Ridge, the whole AVIRIS scene",
     "jasper_reservoir": "Jasper Ridge reservoir (NDWI water mask)",
+    "gp_l40": "Synthetic scene, full frame, GP length scale held at 40 m",
 }
 ENVIRONMENTS = {p: title for p, title in ENVIRONMENT_TITLES.items() if p in POINTS}
 ENVIRONMENT_FRONTIERS = {

@@ -34,8 +34,15 @@ def cell_sources(root):
 
 
 def frontier_of(point):
-    """The frontier roots of a point, in percentile order."""
+    """The frontier roots of a point, in percentile order, then its controls root."""
     return [root for root, (p, _, _) in FRONTIERS.items() if p == point]
+
+
+def frontier_settings(root):
+    """The dense control settings (method names) of a frontier controls root, else none."""
+    if FRONTIERS[root][1] is not None:
+        return []
+    return list(dict.fromkeys(cell.method for cell in cells(ROOTS[root])))
 
 
 def raster_of(wildcards):

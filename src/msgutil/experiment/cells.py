@@ -142,7 +142,7 @@ def read_thresholds(path, quantile_set: str | None = None) -> dict:
     they were calibrated per set, else the pooled ones."""
     data = read_yaml(path)
     source = data.get("by_quantile_set", {}).get(quantile_set, data)
-    out = {name: source[name] for name in THRESHOLD_NAMES}
+    out = {name: source[name] for name in THRESHOLD_NAMES if name in source}  # the frontier's controls root has none
     extra = [*THRESHOLD_METHODS, *data.get("controls", ())]
     return out | {name: source[name] for name in extra if name in source}
 

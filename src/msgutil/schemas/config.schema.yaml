@@ -413,12 +413,14 @@ properties:
     default: {}
     properties:
       percentiles:
-        description: Percentiles of the calibration utilities used as thresholds.
+        description: >
+          Percentiles of the calibration utilities used as thresholds; 100 is the largest
+          finite one (a message of infinite utility is always sent), 0 is T = 0.
         type: array
         items: {type: number, minimum: 0, maximum: 100}
         minItems: 2
         uniqueItems: true
-        default: [0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 95]
+        default: [0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 95, 99, 100]
       methods:
         description: Threshold methods swept (Always and Never come from the point's own cells).
         type: array
@@ -435,12 +437,40 @@ properties:
         items: {type: number, minimum: 0, maximum: 1}
         uniqueItems: true
         default: [1.0, 0.9, 0.8, 0.7, 0.6, 0.5, 0.4, 0.3, 0.2, 0.1, 0.05]
+      dense_controls:
+        description: >
+          More settings of the point's controls, all in one frontier root (controls), so
+          that the control curves reach every load the utilities do: distance-only at
+          these further percentiles (distance_q<pct>) and at its atom, its smallest
+          calibration utility, sending there with each probability of send_at_atom
+          (distance_a<100 s>), and the random control at these further probabilities.
+          Devices of the frontier only (docs/interpretations.md, "Controls").
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          distance_percentiles:
+            type: array
+            items: {type: number, exclusiveMinimum: 0, maximum: 100}
+            uniqueItems: true
+            default: [2.5, 5, 7.5, 12.5, 15, 17.5, 22.5, 25, 27.5, 32.5, 35, 37.5, 42.5, 45, 47.5, 52.5, 55,
+                      57.5, 62.5, 65, 67.5, 72.5, 75, 77.5, 82.5, 85, 87.5, 92.5, 97.5]
+          send_at_atom:
+            type: array
+            items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+            uniqueItems: true
+            default: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9]
+          random_probabilities:
+            type: array
+            items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+            uniqueItems: true
+            default: [0.95, 0.85, 0.75, 0.65, 0.55, 0.45, 0.35, 0.25, 0.15]
       points:
         description: Study points that get a frontier (names in study.points).
         type: array
         items: {type: string}
         uniqueItems: true
-        default: [default, jasper_reservoir, team_matched]
+        default: [default, jasper_reservoir, team_matched, gp_l40]
   study:
     description: >
       Named points, each a set of overrides on this configuration, every one run as a whole

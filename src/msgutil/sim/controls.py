@@ -20,6 +20,18 @@ Controls (docs/interpretations.md, "Controls"):
   per (seed, step, sender) from the stream ``random_control``, unweighted, and
   T = 1 - p, so a message is sent with probability p (never at p = 0, always at p = 1).
 
+Two settings of distance-only exist for the frontier's dense control sweep only
+(``msgutil.config.frontier_roots``); each is ``distance`` with a threshold of its own:
+
+- ``distance_q<pct>`` (e.g. ``distance_q42.5``): T at that percentile of distance's
+  calibration utilities, as the frontier's percentile roots set it.
+- ``distance_a<100 s>`` (e.g. ``distance_a40`` for s = 0.4): T is distance's smallest
+  calibration utility, its atom: by eq. 13 U = p_success(r) = 1/2 exactly whenever every
+  teammate is believed at or beyond r, and U is never below it, so T at the atom sends
+  everything and any T above it sends none of the atom's messages. At U = T such a
+  setting sends with probability s, one uniform draw per (seed, step, sender) from the
+  stream ``atom_control`` (``send_at_atom``); above T it sends as the paper's rule does.
+
 A user's method is named in config (``experiment.custom_methods: {short: module:attr}``);
 ``load_method`` imports it (a class is instantiated with no arguments) and ``UserMethod``
 is what the simulator calls: every u^j it returns is checked (a number, not NaN, not
@@ -40,6 +52,8 @@ from msgutil.config import import_object
 from msgutil.sim.streams import stream
 
 RANDOM_PREFIX = "random_p"
+DISTANCE_PERCENTILE_PREFIX = "distance_q"
+DISTANCE_ATOM_PREFIX = "distance_a"
 
 
 def distance(ctx, msg, own_before, mate) -> float:
@@ -71,17 +85,47 @@ def random_name(p: float) -> str:
 
 def random_probability(name: str) -> float | None:
     """p of a ``random_p<100 p>`` name, else None."""
-    if not name.startswith(RANDOM_PREFIX):
+    return _suffix_number(name, RANDOM_PREFIX, 100)
+
+
+def distance_percentile_name(pct: float) -> str:
+    """The method name of distance-only thresholded at percentile pct: distance_q42.5 for 42.5."""
+    return f"{DISTANCE_PERCENTILE_PREFIX}{round(float(pct), 6):g}"
+
+
+def distance_atom_name(s: float) -> str:
+    """The method name of distance-only at its atom, sending there with probability s: distance_a40 for 0.4."""
+    return f"{DISTANCE_ATOM_PREFIX}{round(100 * float(s), 6):g}"
+
+
+def distance_percentile(name: str) -> float | None:
+    """pct of a ``distance_q<pct>`` name, else None."""
+    return _suffix_number(name, DISTANCE_PERCENTILE_PREFIX, 1)
+
+
+def send_at_atom(name: str) -> float | None:
+    """s of a ``distance_a<100 s>`` name (the probability of sending at U = T), else None."""
+    return _suffix_number(name, DISTANCE_ATOM_PREFIX, 100)
+
+
+def _suffix_number(name: str, prefix: str, scale: float) -> float | None:
+    """The number after ``prefix`` in ``name`` divided by ``scale``, or None if there is none."""
+    if not name.startswith(prefix):
         return None
     try:
-        return round(float(name[len(RANDOM_PREFIX):]) / 100, 8)
+        return round(float(name[len(prefix):]) / scale, 8)
     except ValueError:
         return None
 
 
 def family(name: str) -> str:
-    """The curve a method's cells belong to: ``random`` for every random_p<..>, else the name."""
-    return "random" if random_probability(name) is not None else name
+    """The curve a method's cells belong to: ``random`` for every random_p<..>, ``distance``
+    for every distance_q<..> and distance_a<..>, else the name."""
+    if random_probability(name) is not None:
+        return "random"
+    if distance_percentile(name) is not None or send_at_atom(name) is not None:
+        return "distance"
+    return name
 
 
 def load_method(spec: str):

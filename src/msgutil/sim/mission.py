@@ -17,7 +17,7 @@ import numpy as np
 
 from msgutil.data.field import Field
 from msgutil.sim.gp import Hyper, Lattice, LatticeGP, NumericalError
-from msgutil.sim.controls import MethodError, weighted
+from msgutil.sim.controls import MethodError, send_at_atom, weighted
 from msgutil.sim.network import delivered, p_estimated
 from msgutil.sim.objective import Objective
 from msgutil.sim.planner import Grid, plan
@@ -201,6 +201,7 @@ def run_mission(
     if threshold is None:
         threshold = threshold_for(method, {}, custom_methods or ())
     recorded = {name: lookup(name) for name in record}
+    atom = send_at_atom(method)
     lattice = Lattice(field.x_m, field.y_m, hyper)
     grid = grid_of(field, spec.distance_unit)
     ctx = Context(grid, objective_class(quantiles, field.valid_points(), spec.objective_c), spec.tie_rtol, int(seed))
@@ -234,6 +235,8 @@ def run_mission(
             u = np.array([utility(ctx, msg, me.model, me.mates[j]) for j in mates])
             expected = expected_utility(u, p_est if weighted(utility) else np.ones_like(p_est)) if mates else 0.0
             send = bool(mates) and decide(expected, threshold)
+            if send and atom is not None and expected == threshold:  # distance at its atom: send with probability s
+                send = bool(stream(seed, "atom_control", t, i).random() < atom)
             row = {"step": t, "robot": i, "row": me.cell[0], "col": me.cell[1]}
             row.update({f"u_{j}": (u[mates.index(j)] if j in me.mates else math.nan) for j in range(n)})
             row.update({"utility": expected, "sent": send})

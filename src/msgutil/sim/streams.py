@@ -5,14 +5,16 @@ never from global state, so all methods run with one seed share the launch,
 the measurement noise of each (robot, k-th measurement) and the comms draw of
 each (step, sender, receiver), and the pilot survey of a calibration seed.
 The statistics draw their seed resamples and sign flips from streams too, and the
-random control (msgutil.sim.controls) its send decisions from "random_control".
+random control (msgutil.sim.controls) its send decisions from "random_control", and
+distance-only at its atom from "atom_control".
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-PURPOSES = {"launch": 0, "noise": 1, "comms": 2, "ties": 3, "pilot": 4, "bootstrap": 5, "sign_flip": 6, "random_control": 7}
+PURPOSES = {"launch": 0, "noise": 1, "comms": 2, "ties": 3, "pilot": 4, "bootstrap": 5, "sign_flip": 6, "random_control": 7,
+            "atom_control": 8}
 
 
 def stream(seed: int, purpose: str, *keys: int) -> np.random.Generator:

@@ -167,6 +167,8 @@ def get_utility(name: str, custom: dict | None = None):
         return UTILITIES[name]
     if name in controls.CONTROLS:
         return controls.CONTROLS[name]
+    if controls.family(name) == "distance":  # distance_q<pct>, distance_a<100 s>: the frontier's settings
+        return controls.distance
     if controls.random_probability(name) is not None:
         return controls.random_draw
     if custom and name in custom:
@@ -190,7 +192,7 @@ def threshold_for(method: str, thresholds: dict, custom=()) -> float:
         return round(1.0 - p, 12)
     own = UTILITIES[method].__name__ if method in UTILITIES else method
     name = own if own in thresholds else THRESHOLD_OF.get(own, own)
-    known = method in UTILITIES or method in controls.CONTROLS or method in custom
+    known = method in UTILITIES or controls.family(method) in controls.CONTROLS or method in custom
     if name not in thresholds and not known:
         valid = ", ".join([*sorted(UTILITIES), *controls.CONTROLS, "random_p<100 p>"])
         raise ValueError(f"unknown utility {method!r}; valid names: {valid}, or a user's method with its own threshold")

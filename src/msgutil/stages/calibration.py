@@ -13,11 +13,14 @@ from __future__ import annotations
 import csv
 import math
 
+import numpy as np
+
 from msgutil import numerics
 from msgutil.data.field import Field
 from msgutil.experiment import calibration, cells as experiment
 from msgutil.files import atomic_path, read_yaml, write_yaml
 from msgutil.sim.gp import Hyper
+from msgutil.sim import controls
 from msgutil.sim.mission import MissionSpec
 from msgutil.sim.utility import THRESHOLD_NAMES
 
@@ -132,15 +135,47 @@ def read_utilities(path) -> dict:
     return {name: group["value"].to_numpy(dtype=float) for name, group in frame.groupby("utility", sort=True)}
 
 
-def frontier_thresholds(utilities_csv, percentile: float, out_yaml) -> None:
-    """Thresholds at ``percentile`` of the calibration utilities (pooled over quantile sets).
+def frontier_thresholds(utilities_csv, percentile: float | None, out_yaml, methods=()) -> None:
+    """Thresholds at ``percentile`` of the calibration utilities (pooled over quantile sets),
+    or, for the frontier's controls root (percentile None), of each dense control setting
+    of ``methods`` (``msgutil.sim.controls``).
 
     Percentile 0 is T = 0, the unrestricted end of the sweep (every utility is >= 0, so
     every message is sent, as by Always), not the smallest utility the calibration runs
-    happened to observe.
+    happened to observe; 100 is the largest finite one. The controls root's file also
+    holds ``percentile_of``: each setting's percentile, for distance at its atom the
+    share of calibration utilities it would not send in expectation.
     """
-    chosen = calibration.thresholds_from(read_utilities(utilities_csv), percentile)
+    utilities = read_utilities(utilities_csv)
+    if percentile is None:
+        chosen, percentile_of = _dense_control_thresholds(utilities.get("distance", ()), methods)
+        record = {"source": "frontier", "percentile": None, "controls": sorted(chosen),
+                  "percentile_of": percentile_of}
+        write_yaml(record | _snapped(chosen), out_yaml)
+        return
+    chosen = calibration.thresholds_from(utilities, percentile)
     if percentile == 0:
         chosen = dict.fromkeys(chosen, 0.0)
-    controls = sorted(set(chosen) - set(THRESHOLD_NAMES))
-    write_yaml({"source": "frontier", "percentile": percentile, "controls": controls} | _snapped(chosen), out_yaml)
+    names = sorted(set(chosen) - set(THRESHOLD_NAMES))
+    write_yaml({"source": "frontier", "percentile": percentile, "controls": names} | _snapped(chosen), out_yaml)
+
+
+def _dense_control_thresholds(distance, methods) -> tuple[dict, dict]:
+    """({setting: T}, {setting: percentile}) of the dense control settings ``methods`` from
+    distance's calibration utilities ``distance`` (m,): distance_q<pct> at that percentile,
+    distance_a<100 s> at the smallest value; random_p<100 p> has T = 1 - p by its name."""
+    out, percentile_of = {}, {}
+    for method in methods:
+        pct, s, p = (controls.distance_percentile(method), controls.send_at_atom(method),
+                     controls.random_probability(method))
+        if pct is not None:
+            out[method] = float(np.percentile(distance, pct))
+            percentile_of[method] = pct
+        elif s is not None:
+            atom = float(np.min(distance))
+            above, at = int(np.sum(distance > atom)), int(np.sum(distance == atom))
+            out[method] = atom
+            percentile_of[method] = numerics.snap(100 * (1 - (above + s * at) / len(distance)))
+        elif p is not None:
+            percentile_of[method] = round(100 * (1 - p), 6)
+    return out, percentile_of

@@ -198,10 +198,10 @@ def team_matched_summary(choice: dict) -> dict:
 
 def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dict, out_csv,
                    point: str | None = None, out_comparisons_csv=None, out_claims_csv=None) -> None:
-    """The frontier table from the point's cells and {percentile: collected cells / thresholds.yaml},
-    every utility x control x reading comparison at equal load (``controls.comparisons``) and
-    the point's frontier claims ("beats distance-only at equal load",
-    ``controls.frontier_claims``) beside it."""
+    """The frontier table from the point's cells and {percentile: collected cells / thresholds.yaml}
+    (percentile None: the dense control settings), every utility x control x reading
+    comparison at equal load (``controls.comparisons``) and the point's frontier claims
+    ("beats distance-only at equal load", ``controls.frontier_claims``) beside it."""
     stats_ = config["statistics"]
     cells = pd.read_parquet(point_cells)
     table = frontier.frontier_table(
@@ -210,6 +210,7 @@ def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dic
         {pct: experiment.read_thresholds(path) for pct, path in thresholds.items()},
         stats_["n_resamples"],
         stats_["seed"],
+        {pct: read_yaml(path).get("percentile_of", {}) for pct, path in thresholds.items()},
     )
     _write_csv(table, out_csv)
     if out_comparisons_csv is None:

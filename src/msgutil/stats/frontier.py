@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from msgutil.numerics import commit_columns
-from msgutil.sim.controls import CONTROL_NAMES, family
+from msgutil.sim.controls import CONTROL_NAMES, family, send_at_atom
 from msgutil.sim.utility import threshold_for
 from msgutil.stats import inference
 from msgutil.stats.analysis import DISPLAY_NAMES, READING_PARTS, method_order, no_handshake, rmse_pairs
@@ -25,6 +25,7 @@ COLUMNS = [
     "method",
     "percentile",
     "threshold",
+    "send_at_atom",
     "attempted_mean",
     "attempted_ci_low",
     "attempted_ci_high",
@@ -74,26 +75,35 @@ def _row(method: str, own: pd.DataFrame, always: pd.DataFrame, boot: inference.S
     return row | {"n_cells": len(own)}
 
 
-def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_resamples: int, seed: int) -> pd.DataFrame:
+def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_resamples: int, seed: int,
+                   percentile_of: dict | None = None) -> pd.DataFrame:
     """The frontier rows (``COLUMNS``): Always and Never from ``point_cells`` (the point's
     collected cells), then every method of every ``sweep[percentile]`` frame (that
     percentile's collected cells) with its threshold ``threshold_for(method,
     thresholds[percentile])`` (that root's ``read_thresholds``). The random control's
-    rows (random_p<100 p> cells) are method ``random`` with T = 1 - p. Rows are sorted by
-    method (paper order), then percentile. Every row is evaluated on the same seed resamples. Loads and errors are at their committed resolution
-    (``numerics.commit``); thresholds are the snapped ones.
+    rows (random_p<100 p> cells) are method ``random`` with T = 1 - p; the dense control
+    settings (percentile None, the controls root) are ``distance`` and ``random`` rows at
+    their own percentiles ``percentile_of[None][method]``, distance at its atom with its
+    probability of sending there in ``send_at_atom``. Rows are sorted by method (paper
+    order), then percentile. Every row is evaluated on the same seed resamples. Loads and
+    errors are at their committed resolution (``numerics.commit``); thresholds are the
+    snapped ones.
     """
     base = no_handshake(point_cells)
     always = base[base["method"] == "always"]
     boot = inference.seed_bootstrap(always["seed"], n_resamples, seed)
-    rows = [_row(m, base[base["method"] == m], always, boot) | {"percentile": np.nan, "threshold": np.nan}
-            for m in ENDPOINTS]
+    endpoint = {"percentile": np.nan, "threshold": np.nan, "send_at_atom": np.nan}
+    rows = [_row(m, base[base["method"] == m], always, boot) | endpoint for m in ENDPOINTS]
     for pct, cells in sweep.items():
         swept = no_handshake(cells)
         for method in method_order(swept["method"]):
             own = swept[swept["method"] == method]
-            threshold = threshold_for(method, thresholds[pct])
-            rows.append(_row(family(method), own, always, boot) | {"percentile": pct, "threshold": threshold})
+            setting = {
+                "percentile": pct if pct is not None else (percentile_of or {})[pct][method],
+                "threshold": threshold_for(method, thresholds[pct]),
+                "send_at_atom": send_at_atom(method) if send_at_atom(method) is not None else np.nan,
+            }
+            rows.append(_row(family(method), own, always, boot) | setting)
     table = pd.DataFrame(rows)[COLUMNS]
     rank = {m: i for i, m in enumerate(method_order(table["method"]))}
     ordered = table.assign(_rank=table["method"].map(rank)).sort_values(["_rank", "percentile"], kind="stable")
