@@ -125,7 +125,7 @@ def test_the_controls_root_thresholds_distance_at_its_percentiles_and_its_atom(t
     csv = tmp_path / "utilities.csv"
     utilities.to_csv(csv, index=False)
     settings = ["distance_q70", "distance_a25", "random_p85"]
-    pipeline.frontier_thresholds(csv, None, tmp_path / "controls.yaml", settings)
+    pipeline.frontier_control_thresholds(csv, settings, tmp_path / "controls.yaml")
     thresholds = experiment.read_thresholds(tmp_path / "controls.yaml")
     assert thresholds == {"distance_q70": snap(float(np.percentile(distance, 70))), "distance_a25": 0.5}
     # at the atom with s = 0.25 it sends, in expectation, the 6 above plus a quarter of the 4 at it:

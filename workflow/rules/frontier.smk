@@ -17,6 +17,8 @@ rule frontier_thresholds:
         "{root}/thresholds.yaml",
     log:
         "{root}/logs/frontier_thresholds.log",
+    wildcard_constraints:
+        root=FRONTIER_PERCENTILE_ROOTS,
     conda:
         ENV
     threads: BLAS_THREADS
@@ -24,9 +26,28 @@ rule frontier_thresholds:
         mem_mb=500,
     params:
         percentile=lambda w: FRONTIERS[w.root][1],
-        methods=lambda w: frontier_settings(w.root),
     script:
         "../scripts/frontier_thresholds.py"
+
+
+rule frontier_control_thresholds:
+    input:
+        lambda w: f"{FRONTIERS[w.root][0]}/calibration/utilities.csv",
+    output:
+        "{root}/thresholds.yaml",
+    log:
+        "{root}/logs/frontier_control_thresholds.log",
+    wildcard_constraints:
+        root=FRONTIER_CONTROL_ROOTS,
+    conda:
+        ENV
+    threads: BLAS_THREADS
+    resources:
+        mem_mb=500,
+    params:
+        methods=lambda w: frontier_settings(w.root),
+    script:
+        "../scripts/frontier_control_thresholds.py"
 
 
 rule frontier_table:

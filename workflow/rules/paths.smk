@@ -39,9 +39,7 @@ def frontier_of(point):
 
 
 def frontier_settings(root):
-    """The dense control settings (method names) of a frontier controls root, else none."""
-    if FRONTIERS[root][1] is not None:
-        return []
+    """The dense control settings (method names) of a frontier controls root."""
     return list(dict.fromkeys(cell.method for cell in cells(ROOTS[root])))
 
 

@@ -1,10 +1,7 @@
-"""rule frontier_thresholds: the thresholds at one percentile of the calibration utilities, or
-of the dense control settings."""
+"""rule frontier_thresholds: T_rw and T_ego at one percentile of the calibration utilities."""
 
 from msgutil.stages import calibration
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):
-    calibration.frontier_thresholds(
-        snakemake.input[0], snakemake.params.percentile, snakemake.output[0], snakemake.params.methods
-    )
+    calibration.frontier_thresholds(snakemake.input[0], snakemake.params.percentile, snakemake.output[0])

@@ -20,7 +20,7 @@ from msgutil.data.field import Field
 from msgutil.experiment import calibration, cells as experiment
 from msgutil.files import atomic_path, read_yaml, write_yaml
 from msgutil.sim.gp import Hyper
-from msgutil.sim import controls
+from msgutil.sim import controls as control_methods
 from msgutil.sim.mission import MissionSpec
 from msgutil.sim.utility import THRESHOLD_NAMES
 
@@ -135,29 +135,28 @@ def read_utilities(path) -> dict:
     return {name: group["value"].to_numpy(dtype=float) for name, group in frame.groupby("utility", sort=True)}
 
 
-def frontier_thresholds(utilities_csv, percentile: float | None, out_yaml, methods=()) -> None:
-    """Thresholds at ``percentile`` of the calibration utilities (pooled over quantile sets),
-    or, for the frontier's controls root (percentile None), of each dense control setting
-    of ``methods`` (``msgutil.sim.controls``).
+def frontier_thresholds(utilities_csv, percentile: float, out_yaml) -> None:
+    """Thresholds at ``percentile`` of the calibration utilities (pooled over quantile sets).
 
     Percentile 0 is T = 0, the unrestricted end of the sweep (every utility is >= 0, so
     every message is sent, as by Always), not the smallest utility the calibration runs
-    happened to observe; 100 is the largest finite one. The controls root's file also
-    holds ``percentile_of``: each setting's percentile, for distance at its atom the
-    share of calibration utilities it would not send in expectation.
+    happened to observe; 100 is the largest finite one.
     """
-    utilities = read_utilities(utilities_csv)
-    if percentile is None:
-        chosen, percentile_of = _dense_control_thresholds(utilities.get("distance", ()), methods)
-        record = {"source": "frontier", "percentile": None, "controls": sorted(chosen),
-                  "percentile_of": percentile_of}
-        write_yaml(record | _snapped(chosen), out_yaml)
-        return
-    chosen = calibration.thresholds_from(utilities, percentile)
+    chosen = calibration.thresholds_from(read_utilities(utilities_csv), percentile)
     if percentile == 0:
         chosen = dict.fromkeys(chosen, 0.0)
-    names = sorted(set(chosen) - set(THRESHOLD_NAMES))
-    write_yaml({"source": "frontier", "percentile": percentile, "controls": names} | _snapped(chosen), out_yaml)
+    controls = sorted(set(chosen) - set(THRESHOLD_NAMES))
+    write_yaml({"source": "frontier", "percentile": percentile, "controls": controls} | _snapped(chosen), out_yaml)
+
+
+def frontier_control_thresholds(utilities_csv, methods, out_yaml) -> None:
+    """The thresholds of the frontier's dense control settings ``methods`` (names of
+    ``msgutil.sim.controls``) from distance's calibration utilities, and ``percentile_of``:
+    each setting's percentile of them, for distance at its atom the share it would not
+    send in expectation."""
+    chosen, percentile_of = _dense_control_thresholds(read_utilities(utilities_csv).get("distance", ()), methods)
+    record = {"source": "frontier", "percentile": None, "controls": sorted(chosen), "percentile_of": percentile_of}
+    write_yaml(record | _snapped(chosen), out_yaml)
 
 
 def _dense_control_thresholds(distance, methods) -> tuple[dict, dict]:
@@ -166,8 +165,8 @@ def _dense_control_thresholds(distance, methods) -> tuple[dict, dict]:
     distance_a<100 s> at the smallest value; random_p<100 p> has T = 1 - p by its name."""
     out, percentile_of = {}, {}
     for method in methods:
-        pct, s, p = (controls.distance_percentile(method), controls.send_at_atom(method),
-                     controls.random_probability(method))
+        pct, s, p = (control_methods.distance_percentile(method), control_methods.send_at_atom(method),
+                     control_methods.random_probability(method))
         if pct is not None:
             out[method] = float(np.percentile(distance, pct))
             percentile_of[method] = pct
