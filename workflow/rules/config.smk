@@ -156,14 +156,9 @@ CELL_RULE_ROOTS = [RESULTS] if _default_target_only() else list(ROOTS)
 # {root} matches exactly the known roots (longest first, so "results/study/x" is
 # never read as root "results" plus a path).
 ROOT_PATTERN = "|".join(re.escape(r) for r in sorted(ROOTS, key=len, reverse=True))
-# the frontier's percentile roots and its controls roots, whose thresholds two rules write
-FRONTIER_PERCENTILE_ROOTS, FRONTIER_CONTROL_ROOTS = (
-    "|".join(
-        re.escape(r)
-        for r in sorted(FRONTIERS, key=len, reverse=True)
-        if (FRONTIERS[r][1] is None) == controls
-    )
-    for controls in (False, True)
+# the frontier's controls roots, whose thresholds have a rule of their own
+FRONTIER_CONTROL_ROOTS = "|".join(
+    re.escape(r) for r, (_, pct, _) in sorted(FRONTIERS.items()) if pct is None
 )
 
 # The config keys each rule reads (dotted paths); see msgutil.config.subset.

@@ -17,8 +17,6 @@ rule frontier_thresholds:
         "{root}/thresholds.yaml",
     log:
         "{root}/logs/frontier_thresholds.log",
-    wildcard_constraints:
-        root=FRONTIER_PERCENTILE_ROOTS,
     conda:
         ENV
     threads: BLAS_THREADS
@@ -28,6 +26,10 @@ rule frontier_thresholds:
         percentile=lambda w: FRONTIERS[w.root][1],
     script:
         "../scripts/frontier_thresholds.py"
+
+
+# a controls root's thresholds are its own rule's (only it matches those roots)
+ruleorder: frontier_control_thresholds > frontier_thresholds
 
 
 rule frontier_control_thresholds:
