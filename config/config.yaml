@@ -109,6 +109,9 @@ frontier:                   # `snakemake --cores 2 frontier`: thresholds swept a
 study:                      # `snakemake --cores 2 study`: each point is a whole replication
   dir: results/study
   seeds: 30                 # evaluation seeds per point
+  second_stage:             # more seeds per point from the first stage's CI widths (docs/interpretations.md)
+    plan: null              #   a plan written by `msgutil plan-seeds`, e.g. config/second_stage.yaml
+    cap: 150                #   the most seeds a plan gives a point
   match_team:               # point `team_matched`: GP length scale x patch scale nearest the paper's
     target_successful: 44.93        #   Always successful mean and Never median RMSE increase,
     target_never_rmse_pct: 73.98    #   from Always and Never cells only

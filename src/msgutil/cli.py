@@ -1,4 +1,5 @@
-"""Command line: ``msgutil simulate`` runs one cell; ``msgutil bench`` times the simulator."""
+"""Command line: ``msgutil simulate`` runs one cell; ``msgutil plan-seeds`` writes the second
+stage's seeds per point; ``msgutil bench`` times the simulator."""
 
 from __future__ import annotations
 
@@ -69,6 +70,39 @@ def simulate(args) -> int:
     return 0
 
 
+def plan_seeds(args) -> int:
+    """Write the second stage's plan (``msgutil.stats.second_stage``) from the committed
+    first-stage claims and frontier comparisons of every study point."""
+    import pandas as pd  # noqa: PLC0415 - `simulate` needs no pandas
+    import yaml  # noqa: PLC0415
+
+    from msgutil.stats import second_stage  # noqa: PLC0415
+
+    config = config_mod.load(*(args.config or [DEFAULT_CONFIG]))
+    study = config["study"]
+    if study["second_stage"]["plan"] is not None:
+        raise SystemExit("error: study.second_stage.plan is set, so the study's outputs are a second stage's; "
+                         "a plan is made from the first stage (study.second_stage.plan: null)")
+    names = list(config_mod.study_points(config))
+
+    def frame(name, file):
+        path = Path(study["dir"]) / name / "stats" / file
+        if not path.exists():
+            raise SystemExit(f"error: {path} not found; run `snakemake --cores 2 study frontier` first")
+        return pd.read_csv(path)
+
+    claims = {name: frame(name, "claims.csv") for name in names}
+    wrong = {n: sorted(set(f["n_seeds"].dropna().astype(int))) for n, f in claims.items()
+             if set(f["n_seeds"].dropna().astype(int)) - {study["seeds"]}}
+    if wrong:
+        raise SystemExit(f"error: claims not from study.seeds = {study['seeds']} first-stage seeds: {wrong}")
+    comparisons = {name: frame(name, "frontier_comparisons.csv") for name in config["frontier"]["points"]}
+    plan = second_stage.plan(claims, comparisons, study["seeds"], study["second_stage"]["cap"])
+    Path(args.out).write_text(yaml.safe_dump(plan, sort_keys=False, allow_unicode=True))
+    print(f"wrote {args.out}: seeds per point {plan['points']}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="msgutil", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -86,6 +120,11 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--json", action="store_true", help="print the summary as JSON")
     sim.set_defaults(func=simulate)
     from msgutil import bench as bench_mod  # noqa: PLC0415 - keeps the bench code out of `simulate`
+
+    plan = sub.add_parser("plan-seeds", help="the second stage's seeds per point, from the first stage's spread")
+    plan.add_argument("--config", action="append", help=f"config YAML, repeatable (default {DEFAULT_CONFIG})")
+    plan.add_argument("--out", default="config/second_stage.yaml")
+    plan.set_defaults(func=plan_seeds)
 
     bench = sub.add_parser("bench", help="time the simulator; writes results/bench/bench.json and a summary")
     bench_mod.add_arguments(bench)

@@ -308,7 +308,36 @@ def study_points(config: dict) -> dict:
             if name in points:
                 raise ConfigError(f"config key study.points.{name}: the name is taken by study.{key}")
             points[name] = {}
-    return {name: _point(config, name, o, f"{study['dir']}/{name}", study["seeds"]) for name, o in points.items()}
+    seeds = second_stage_seeds(config, list(points))
+    return {name: _point(config, name, o, f"{study['dir']}/{name}", seeds[name]) for name, o in points.items()}
+
+
+def second_stage_seeds(config: dict, names: list[str]) -> dict:
+    """{point: evaluation seeds}: study.seeds, or with study.second_stage.plan each point's
+    seeds in that plan (``msgutil.stats.second_stage``). Raises ConfigError naming the key
+    when the plan is unreadable, was made from another number of first-stage seeds, gives
+    more than study.second_stage.cap, or names no such point."""
+    study = config["study"]
+    stage = study["second_stage"]
+    if stage["plan"] is None:
+        return dict.fromkeys(names, study["seeds"])
+    key = "config key study.second_stage.plan"
+    try:
+        plan = yaml.safe_load(Path(stage["plan"]).read_text())
+        planned, first = dict(plan["points"]), int(plan["first_stage_seeds"])
+    except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as err:
+        raise ConfigError(f"{key}: {stage['plan']} is not a readable plan ({err})") from None
+    if first != study["seeds"]:
+        raise ConfigError(f"{key}: {stage['plan']} was made from {first} first-stage seeds, study.seeds is "
+                          f"{study['seeds']}")
+    unknown = sorted(set(planned) - set(names))
+    if unknown:
+        raise ConfigError(f"{key}: {stage['plan']} names points that are not study points: {unknown}")
+    beyond = {p: n for p, n in planned.items() if not study["seeds"] <= n <= stage["cap"]}
+    if beyond:
+        raise ConfigError(f"{key}: {stage['plan']} gives seeds outside [study.seeds, study.second_stage.cap] = "
+                          f"[{study['seeds']}, {stage['cap']}]: {beyond}")
+    return {name: int(planned.get(name, study["seeds"])) for name in names}
 
 
 def frontier_roots(config: dict, points: dict) -> dict:

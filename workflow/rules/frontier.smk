@@ -56,6 +56,7 @@ rule frontier_table:
     input:
         point="{root}/collected/cells.parquet",
         sweep=lambda w: [f"{r}/collected/cells.parquet" for r in frontier_of(w.root)],
+        steps=lambda w: [f"{r}/collected/steps.parquet" for r in frontier_of(w.root)],
         thresholds=lambda w: [f"{r}/thresholds.yaml" for r in frontier_of(w.root)],
     output:
         table="{root}/tables/frontier.csv",
@@ -118,6 +119,7 @@ rule environments_report:
         frontier_figures=[
             f"{root}/figures/frontier.png" for root in ENVIRONMENT_FRONTIERS.values()
         ],
+        plan=SECOND_STAGE_PLAN,
     output:
         report(
             ENVIRONMENTS_REPORT,

@@ -153,6 +153,8 @@ TABLES_CI = expand(f"{RESULTS}/tables/comms_ci.{{ext}}", ext=["csv", "md"])
 CONTROLS_CI = expand(f"{RESULTS}/tables/controls_ci.{{ext}}", ext=["csv", "md"])
 STATS = f"{RESULTS}/stats/handshake_wilcoxon.json"
 UTILITIES = f"{RESULTS}/calibration/utilities.csv"
+# the second stage's plan (study.second_stage.plan), an input of the reports that list its changes
+SECOND_STAGE_PLAN = [p for p in [config["study"]["second_stage"]["plan"]] if p]
 COLLECTED = f"{RESULTS}/collected/cells.parquet"
 COLLECTED_STEPS = f"{RESULTS}/collected/steps.parquet"
 CLAIMS = f"{RESULTS}/stats/claims.csv"

@@ -53,6 +53,7 @@ rule study_summary:
         tables_ci=[f"{root}/tables/comms_ci.csv" for root in STUDY_ROOTS],
         match=[MATCH_CHOICE] if CANDIDATE_ROOTS else [],
         match_team=[TEAM_CHOICE] if TEAM_CANDIDATE_ROOTS else [],
+        plan=SECOND_STAGE_PLAN,
     output:
         claims=STUDY_CLAIMS,
         md=report(STUDY_REPORT, caption="../report/study.rst", category="Study"),

@@ -22,4 +22,5 @@ with job(snakemake.log[0], snakemake.threads):
         snakemake.input.reported,
         snakemake.params.max_load,
         snakemake.output[0],
+        next(iter(snakemake.input.plan), None),
     )

@@ -14,4 +14,5 @@ with job(snakemake.log[0], snakemake.threads):
         snakemake.params.point,
         snakemake.output.comparisons,
         snakemake.output.claims,
+        dict(zip(snakemake.params.percentiles, snakemake.input.steps)),
     )

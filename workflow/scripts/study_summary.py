@@ -18,4 +18,5 @@ with job(snakemake.log[0], snakemake.threads):
         snakemake.output.claims,
         snakemake.output.md,
         Path(snakemake.output.pdf).with_suffix(""),
+        next(iter(snakemake.input.plan), None),
     )

@@ -31,18 +31,61 @@ def _interval(row, columns) -> str:
 
 
 def _frontier_table(table: pd.DataFrame) -> list[str]:
-    """The frontier's rows as a Markdown table: load and error under every RMSE reading, each with its CI."""
-    lines = ["| Method | Percentile | T | Attempted [95% CI] | Median RMSE change % [95% CI] "
-             "| Mean RMSE change % [95% CI] | Median field-RMSE change % [95% CI] "
-             "| Mean field-RMSE change % [95% CI] |", "|:---|---:|---:|---:|---:|---:|---:|---:|"]
+    """The frontier's rows as a Markdown table: the setting (percentile, T, probability of
+    sending at distance's atom), load, its part of infinite utility, and the error under
+    every RMSE reading, each with its CI."""
+    lines = ["| Method | Percentile | T | Sent at U = T | Attempted [95% CI] | Of infinite utility "
+             "| Median RMSE change % [95% CI] | Mean RMSE change % [95% CI] "
+             "| Median field-RMSE change % [95% CI] | Mean field-RMSE change % [95% CI] |",
+             "|:---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in table.itertuples(index=False):
         pct = "" if math.isnan(r.percentile) else f"{r.percentile:g}"
+        atom = "" if math.isnan(r.send_at_atom) else f"{r.send_at_atom:g}"
+        infinite = "" if math.isnan(r.attempted_infinite_mean) else f"{r.attempted_infinite_mean:.1f}"
         errors = " | ".join(_interval(r, fr.ERROR_COLUMNS[reading]) for reading in fr.ERROR_COLUMNS)
         lines.append(
-            f"| {r.method} | {pct} | {format_number(r.threshold, '.3g')} | "
-            f"{r.attempted_mean:.1f} [{r.attempted_ci_low:.1f}, {r.attempted_ci_high:.1f}] | {errors} |"
+            f"| {r.method} | {pct} | {format_number(r.threshold, '.3g')} | {atom} | "
+            f"{r.attempted_mean:.1f} [{r.attempted_ci_low:.1f}, {r.attempted_ci_high:.1f}] | {infinite} | {errors} |"
         )
     return lines
+
+
+MIN_COMMON_LOADS = 5  # common loads below the all-send end a pair should have (its comparison rests on them)
+
+
+def _floors(table: pd.DataFrame) -> list[str]:
+    """One line per utility method: the lowest load its sweep reaches and why it goes no lower."""
+    lines = []
+    for method in controls.utility_methods(table):
+        curve = table[(table["method"] == method) & table["percentile"].notna()]
+        low = curve.loc[curve["attempted_mean"].idxmin()]
+        infinite = low["attempted_infinite_mean"]
+        why = ("" if math.isnan(infinite) else
+               f"; {infinite:.1f} of them are messages of infinite utility, which the paper's rule always "
+               f"sends ({FLOOR_REASONS.get(method, 'the method returned inf')})")
+        lines.append(f"- {DISPLAY_NAMES.get(method, method)}: lowest load {low['attempted_mean']:.1f} attempted "
+                     f"transmissions, at percentile {low['percentile']:g} (T = {low['threshold']:.3g}){why}.")
+    return lines
+
+
+FLOOR_REASONS = {
+    "action": "the teammate holds no data, or its greedy next move changes with the message, eq. 8",
+    "reward": "the teammate holds no data",
+    "ego_reward": "none: its utility is always finite",
+}
+
+
+def _few_common_loads(found: pd.DataFrame) -> list[str]:
+    """The (utility, control) pairs with fewer than MIN_COMMON_LOADS common loads, and why."""
+    first = found.drop_duplicates(["method", "control"])
+    few = first[first["n_loads"] < MIN_COMMON_LOADS]
+    if few.empty:
+        return [f"Every pair has at least {MIN_COMMON_LOADS} common loads below the all-send end."]
+    return [f"Fewer than {MIN_COMMON_LOADS} common loads below the all-send end (a comparison rests on "
+            "the control's loads inside the utility's load range, the all-send end left out):"] + [
+        f"- {DISPLAY_NAMES.get(r.method, r.method)} against {DISPLAY_NAMES.get(r.control, r.control)}: "
+        f"{int(r.n_loads)}" + ("" if r.n_loads == 0 else f", at {r.load_from:.1f} to {r.load_to:.1f}") + "."
+        for r in few.itertuples()]
 
 
 def _common_loads_table(found: pd.DataFrame) -> list[str]:
@@ -63,7 +106,10 @@ def _common_loads_table(found: pd.DataFrame) -> list[str]:
 
 CONTROLS_INTRO = (
     "Distance-only (u = 1: send when teammates are believed near) and Random (send with probability p) "
-    "are controls, not in the paper. Equal load: the utility method's error and CI are interpolated "
+    "are controls, not in the paper. Distance-only's utility has an atom at U = 1/2, where every teammate "
+    "is believed at or beyond r (eq. 13), and is never below it; between T at the atom (every message "
+    "sent) and just above it, its curve is filled by sending at U = T with a probability s (column "
+    "\"Sent at U = T\"), a device of the frontier only. Equal load: the utility method's error and CI are interpolated "
     "linearly in load at each control point inside the utility method's load range "
     "(docs/interpretations.md, \"Controls\"). At each such load the gap is every difference both "
     "95% CIs allow; *equivalent* means every gap lies within the margin ±δ "
@@ -133,6 +179,34 @@ def _costliest_silence(environments: dict) -> tuple[str, dict] | None:
     return max(with_frontier, key=lambda item: never_cost(item[1]), default=None)
 
 
+VERDICT_WORDS = {controls.BELOW: "better", controls.NOT_BELOW: "worse", controls.MIXED: "undecided (mixed)",
+                 controls.UNTOLD: "undecided", controls.NO_COMMON_LOAD: "no common load"}
+
+
+def _verdict_word(row) -> str:
+    """A comparison's statement as the verdict tables say it, with the seeds an undecided one needs."""
+    if row.statement == controls.EQUIVALENT:
+        return f"equivalent (±{row.margin:g} pp)"
+    word = VERDICT_WORDS[row.statement]
+    return word if math.isnan(row.seeds_needed) else f"{word}, {margins.reach_text(row.seeds_needed)} seeds"
+
+
+def frontier_verdicts(environments: dict, control: str) -> list[str]:
+    """A Markdown table: each environment with a frontier x utility method, the verdict of the
+    utility against ``control`` at equal load under every RMSE reading."""
+    found = [(env["point"], env["comparisons"]) for env in environments.values() if env["frontier"] is not None]
+    errors = list(dict.fromkeys(e for _, f in found for e in f["error"]))
+    lines = ["| Point | Utility | " + " | ".join(controls.READINGS[e].removesuffix(" vs Always") for e in errors)
+             + " |", "|:---|:---|" + ":---|" * len(errors)]
+    for point, comparisons in found:
+        rows = comparisons[comparisons["control"] == control]
+        for method, by_method in rows.groupby("method", sort=False):
+            by_error = {r.error: r for r in by_method.itertuples()}
+            lines.append(f"| `{point}` | {DISPLAY_NAMES.get(method, method)} | "
+                         + " | ".join(_verdict_word(by_error[e]) if e in by_error else "" for e in errors) + " |")
+    return lines
+
+
 def _summary(environments: dict) -> list[str]:
     """The report's one screen: the environments' key estimates, the equal-load comparisons,
     and the frontier of the environment where communication matters most."""
@@ -144,6 +218,11 @@ def _summary(environments: dict) -> list[str]:
         lines += ["Does a utility beat the controls at equal load? Each utility method against each control "
                   "and RMSE reading on the frontier (the sections below give each comparison):", "",
                   *compared, ""]
+        for control in controls.CONTROLS:
+            lines += [f"The verdicts against {DISPLAY_NAMES.get(control, control)} at equal load (better / "
+                      "worse: the 95% CIs are apart with the utility's error lower / higher; equivalent: every "
+                      "difference both CIs allow lies within ±δ; undecided: neither, with the seeds that would "
+                      "decide it):", "", *frontier_verdicts(environments, control), ""]
     costliest = _costliest_silence(environments)
     if costliest is not None and costliest[1].get("figure"):
         title, env = costliest
@@ -154,7 +233,7 @@ def _summary(environments: dict) -> list[str]:
     return lines
 
 
-def environments_markdown(environments: dict, reported: dict, max_load: float) -> str:
+def environments_markdown(environments: dict, reported: dict, max_load: float, second_stage: list[str] = ()) -> str:
     """results/environments.md: a section per environment (the synthetic default and the real
     scenes) with Table I and its CIs beside the paper's, every claim's verdict and, where one
     was run, the load-accuracy frontier and which method dominates where.
@@ -162,17 +241,19 @@ def environments_markdown(environments: dict, reported: dict, max_load: float) -
     ``environments``: {title: {"point": name, "table_ci": inference.table_one_ci output,
     "claims": that point's claims.csv frame, "frontier", "comparisons" and "frontier_claims":
     its frontier table, ``controls.comparisons`` and ``controls.frontier_claims`` frames, or None,
-    and "figure": the frontier figure's path relative to the report, or None}}.
+    and "figure": the frontier figure's path relative to the report, or None}};
+    ``second_stage``: the lines of ``study.second_stage_lines`` when a second stage ran.
     """
     lines = [
         "# The replication in each environment",
         "",
-        "The synthetic default scene, and the synthetic scene and GP length scale matched to the "
-        "paper's Always and Never rows (`team_matched`), beside the real AVIRIS Jasper Ridge scene, "
-        "whole and as its reservoir alone (study points, 30 seeds each; verdicts as in `study.md`).",
+        "The synthetic default scene, the synthetic scene and GP length scale matched to the "
+        "paper's Always and Never rows (`team_matched`) and the default scene with the GP length scale "
+        "held at 40 m (`gp_l40`), beside the real AVIRIS Jasper Ridge scene, whole and as its reservoir "
+        "alone (study points, 30 seeds each; verdicts as in `study.md`).",
         "",
     ]
-    lines += _summary(environments)
+    lines += _summary(environments) + list(second_stage)
     for title, env in environments.items():
         lines += [f"## {title} (`{env['point']}`)", ""]
         lines += [table_ci_section(env["table_ci"], reported, f"{title}: Table I with 95% CIs", level=3)]
@@ -182,8 +263,10 @@ def environments_markdown(environments: dict, reported: dict, max_load: float) -
             if env.get("figure"):
                 lines += [f"![Load-accuracy frontier at `{env['point']}`]({env['figure']})", ""]
             lines += [fr.dominance_text(env["frontier"], max_load)]
+            lines += [f"How low each utility's curve goes (its sweep ends at its largest finite calibration "
+                      "utility):", "", *_floors(env["frontier"]), ""]
             lines += [f"### {title}: the utilities against the controls (equal load)", "", CONTROLS_INTRO,
-                      *_common_loads_table(env["comparisons"]), "",
+                      *_common_loads_table(env["comparisons"]), "", *_few_common_loads(env["comparisons"]), "",
                       controls.control_text(env["comparisons"], max_load)]
             found = env["frontier_claims"]
             if not found.empty:

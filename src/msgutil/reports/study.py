@@ -322,11 +322,35 @@ def _by_reading(claims: pd.DataFrame, readings: dict) -> list[str]:
     return lines + ["", *sentences, ""]
 
 
-def study_markdown(claims: pd.DataFrame, tables_ci: dict, matched: list, reported: dict, readings: dict) -> str:
+def second_stage_lines(plan: dict, changed: list[dict], kind: str) -> list[str]:
+    """The second stage in words: its rule, the seeds per point, the estimands beyond the cap
+    and the ``changed`` verdicts (``second_stage.changed_verdicts``) of estimands of ``kind``."""
+    lines = ["## Second stage of seeds", "",
+             f"Rule, fixed before the second stage ran (docs/interpretations.md, \"Second stage of seeds\"): "
+             f"{plan['rule']}, from the first stage's {plan['first_stage_seeds']} seeds, at most "
+             f"{plan['cap']} per point. It reads the first stage's CI widths only.", "",
+             "| Point | Seeds | Of them for its frontier |", "|:---|---:|---:|"]
+    lines += [f"| `{p}` | {n} | {plan['frontier'].get(p, '')} |" for p, n in plan["points"].items()]
+    beyond = [e for e in plan["estimands"] if e["kind"] == kind and not e["within_cap"]]
+    plural = "s" if len(beyond) != 1 else ""
+    lines += ["", f"{len(beyond)} estimand{plural} would need more than {plan['cap']} seeds: the second stage "
+              "does not aim at them." if beyond else f"No estimand would need more than {plan['cap']} seeds.", ""]
+    mine = [c for c in changed if c["kind"] == kind]
+    if mine:
+        lines += ["Verdicts that changed between the stages:", ""]
+        lines += [f"- `{c['point']}` `{c['estimand']}`: {c['first_stage']} → **{c['now']}**" for c in mine]
+    else:
+        lines += ["No verdict changed between the stages."]
+    return lines + [""]
+
+
+def study_markdown(claims: pd.DataFrame, tables_ci: dict, matched: list, reported: dict, readings: dict,
+                   second_stage: list[str] = ()) -> str:
     """results/study.md as Markdown (ends in a newline).
 
     ``matched``: the matched environments' summaries (``{"point", "kind", ...}``, possibly
-    none); ``readings``: {point: its GP model reading's label}.
+    none); ``readings``: {point: its GP model reading's label}; ``second_stage``: the lines
+    of ``second_stage_lines`` when a second stage ran.
     """
     points = list(claims["point"].unique())
     lines = [
@@ -345,7 +369,7 @@ def study_markdown(claims: pd.DataFrame, tables_ci: dict, matched: list, reporte
     lines += [f"- **{level}**: {rule};" for level, rule in LEVEL_RULES.items()]
     lines += ["", "The direction-only rules of the replication report are kept as a secondary column.", ""]
     lines += _margins(claims) + _mapping(claims) + _sensitivity(claims) + _seeds_table(claims)
-    lines += _width_ratios(claims)
+    lines += _width_ratios(claims) + list(second_stage)
     lines += ["## Claims by condition", ""]
     for claim, rows in claims.groupby("claim", sort=False):
         lines += _claim_section(claim, rows, reported)

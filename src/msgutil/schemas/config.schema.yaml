@@ -490,6 +490,24 @@ properties:
         type: integer
         minimum: 2
         default: 30
+      second_stage:
+        description: >
+          The second stage of seeds (docs/interpretations.md, "Second stage of seeds"): plan
+          is a file written by `msgutil plan-seeds` from the first stage's spread, whose
+          seeds per point replace study.seeds (null: one stage); cap is the most seeds the
+          plan gives a point.
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          plan:
+            type: [string, "null"]
+            minLength: 1
+            default: null
+          cap:
+            type: integer
+            minimum: 2
+            default: 150
       points:
         description: >
           {point name: overrides}. Overrides merge key by key onto the configuration (as

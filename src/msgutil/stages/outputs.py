@@ -26,7 +26,7 @@ lazy_import(
 import numpy as np  # noqa: E402 - after the lazy modules are registered
 import pandas as pd
 
-from msgutil.stats import analysis, claims, controls as control_stats, frontier, inference
+from msgutil.stats import analysis, claims, controls as control_stats, frontier, inference, second_stage
 from msgutil.experiment import cells as experiment
 from msgutil.reports import environments as environments_report, plots, replication as report, study as study_report
 from msgutil.config import MATCHED, TEAM_MATCHED
@@ -102,20 +102,26 @@ def point_statistics(config: dict, point: str, cells_parquet, steps_parquet, rep
 
 
 def study(points: list[str], claims_csvs, table_ci_csvs, reported_yaml, match_yaml, team_yaml, readings: dict,
-          out_claims_csv, out_md, claims_map_stem) -> None:
+          out_claims_csv, out_md, claims_map_stem, plan_yaml=None) -> None:
     """results/study/claims.csv, results/study.md and the claims map from every point's outputs.
 
     ``points``, ``claims_csvs`` and ``table_ci_csvs`` are aligned; ``match_yaml``
     (match_environment's choice) and ``team_yaml`` (match_team's) may be None when the study
-    has no such point; ``readings`` is {point: its GP model reading's label}.
+    has no such point; ``readings`` is {point: its GP model reading's label}; ``plan_yaml``
+    the second stage's plan (study.second_stage.plan), or None.
     """
     frame = pd.concat([pd.read_csv(p, keep_default_na=False, na_values=[""]) for p in claims_csvs], ignore_index=True)
+    stage = []
+    if plan_yaml:
+        plan = read_yaml(plan_yaml)
+        changed = second_stage.changed_verdicts(plan, dict(tuple(frame.groupby("point", sort=False))), {})
+        stage = study_report.second_stage_lines(plan, changed, "claim")
     tables = {point: pd.read_csv(p) for point, p in zip(points, table_ci_csvs)}
     matched = [matched_summary(read_yaml(match_yaml))] if match_yaml else []
     matched += [team_matched_summary(read_yaml(team_yaml))] if team_yaml else []
     reported = read_yaml(reported_yaml)
     _write_csv(frame, out_claims_csv)
-    write_text(out_md, study_report.study_markdown(frame, tables, matched, reported, readings))
+    write_text(out_md, study_report.study_markdown(frame, tables, matched, reported, readings, stage))
     plots.claims_map(frame, claims_map_stem)
 
 
@@ -197,9 +203,11 @@ def team_matched_summary(choice: dict) -> dict:
 
 
 def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dict, out_csv,
-                   point: str | None = None, out_comparisons_csv=None, out_claims_csv=None) -> None:
+                   point: str | None = None, out_comparisons_csv=None, out_claims_csv=None,
+                   sweep_steps: dict | None = None) -> None:
     """The frontier table from the point's cells and {percentile: collected cells / thresholds.yaml}
-    (percentile None: the dense control settings), every utility x control x reading
+    (percentile None: the dense control settings), with {percentile: collected steps} the
+    load of infinite-utility messages of each row, every utility x control x reading
     comparison at equal load (``controls.comparisons``) and the point's frontier claims
     ("beats distance-only at equal load", ``controls.frontier_claims``) beside it."""
     stats_ = config["statistics"]
@@ -211,6 +219,7 @@ def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dic
         stats_["n_resamples"],
         stats_["seed"],
         {pct: read_yaml(path).get("percentile_of", {}) for pct, path in thresholds.items()},
+        None if sweep_steps is None else {pct: pd.read_parquet(path) for pct, path in sweep_steps.items()},
     )
     _write_csv(table, out_csv)
     if out_comparisons_csv is None:
@@ -227,12 +236,13 @@ def frontier_figure(table_csv, stem) -> None:
 
 
 def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs: dict, reported_yaml,
-                 max_load: float, out_md) -> None:
+                 max_load: float, out_md, plan_yaml=None) -> None:
     """results/environments.md from each environment's point files.
 
     ``names`` {point: title}, aligned with ``tables_ci`` and ``claims_csvs``;
     ``frontier_csvs`` {point: (frontier.csv, frontier_comparisons.csv, frontier_claims.csv,
-    frontier.png)} for the points that have a frontier.
+    frontier.png)} for the points that have a frontier; ``plan_yaml`` the second stage's
+    plan (study.second_stage.plan), or None.
     """
     def frontier_files(point):
         if point not in frontier_csvs:
@@ -251,4 +261,9 @@ def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs:
         }
         for (point, title), table_ci, claims_csv in zip(names.items(), tables_ci, claims_csvs, strict=True)
     }
-    write_text(out_md, environments_report.environments_markdown(envs, read_yaml(reported_yaml), max_load))
+    stage = []
+    if plan_yaml:
+        plan = read_yaml(plan_yaml)
+        found = {env["point"]: env["comparisons"] for env in envs.values() if env["comparisons"] is not None}
+        stage = study_report.second_stage_lines(plan, second_stage.changed_verdicts(plan, {}, found), "frontier")
+    write_text(out_md, environments_report.environments_markdown(envs, read_yaml(reported_yaml), max_load, stage))

@@ -106,14 +106,16 @@ def compare(table: pd.DataFrame, method: str, control: str, error: str = "rmse_c
     difference (mean over the common loads of control minus method error; > 0: the method's
     error is lower), difference_low / _high (the same of the gaps: control lower bound
     minus method upper bound, control upper bound minus method lower bound), largest_gap
-    (the largest |bound| of a gap over the loads), margin, n_seeds, seeds_needed (statements
-    mixed and cannot be told only)}.
+    (the largest |bound| of a gap over the loads), largest_width (the widest gap, upper minus
+    lower bound, over the loads), margin, n_seeds, seeds_needed (statements mixed and cannot
+    be told only)}.
     """
     low, high = ci_columns(error)
     mine, theirs = _curve(table, method), _curve(table, control)
     out = {"method": method, "control": control, "error": error, "n_loads": 0, "n_below": 0, "n_above": 0,
            "load_from": math.nan, "load_to": math.nan, "difference": math.nan,
            "difference_low": math.nan, "difference_high": math.nan, "largest_gap": math.nan,
+           "largest_width": math.nan,
            "margin": math.nan if margin is None else margin, "n_seeds": math.nan if n_seeds is None else n_seeds,
            "seeds_needed": math.nan, "statement": NO_COMMON_LOAD}
     if mine.empty or theirs.empty:
@@ -145,11 +147,12 @@ def compare(table: pd.DataFrame, method: str, control: str, error: str = "rmse_c
         "difference": float(np.mean(gap)), "difference_low": float(np.mean(gap_low)),
         "difference_high": float(np.mean(gap_high)),
         "largest_gap": float(np.max(np.abs(np.concatenate([gap_low, gap_high])))),
+        "largest_width": float(np.max(gap_high - gap_low)),
         "seeds_needed": seeds, "statement": statement,
     }
 
 
-GAP_COLUMNS = ["difference", "difference_low", "difference_high", "largest_gap"]  # pp, committed
+GAP_COLUMNS = ["difference", "difference_low", "difference_high", "largest_gap", "largest_width"]  # pp, committed
 
 
 def comparisons(table: pd.DataFrame, margin: float | None = None, n_seeds: int | None = None) -> pd.DataFrame:

@@ -29,6 +29,7 @@ COLUMNS = [
     "attempted_mean",
     "attempted_ci_low",
     "attempted_ci_high",
+    "attempted_infinite_mean",
     "rmse_change_pct",
     "rmse_change_ci_low",
     "rmse_change_ci_high",
@@ -75,8 +76,16 @@ def _row(method: str, own: pd.DataFrame, always: pd.DataFrame, boot: inference.S
     return row | {"n_cells": len(own)}
 
 
+def infinite_load(steps: pd.DataFrame, method: str, n_cells: int) -> float:
+    """Mean attempted transmissions per cell of ``method``'s messages of infinite utility in
+    ``steps`` (a root's collected step log): the part of its load that no threshold removes,
+    since the paper's rule always sends them."""
+    own = steps[(steps["method"] == method) & ~steps["handshake"].astype(bool)]
+    return float(own.loc[np.isinf(own["utility"].to_numpy(dtype=float)), "attempted"].sum() / n_cells)
+
+
 def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_resamples: int, seed: int,
-                   percentile_of: dict | None = None) -> pd.DataFrame:
+                   percentile_of: dict | None = None, sweep_steps: dict | None = None) -> pd.DataFrame:
     """The frontier rows (``COLUMNS``): Always and Never from ``point_cells`` (the point's
     collected cells), then every method of every ``sweep[percentile]`` frame (that
     percentile's collected cells) with its threshold ``threshold_for(method,
@@ -84,15 +93,16 @@ def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_r
     rows (random_p<100 p> cells) are method ``random`` with T = 1 - p; the dense control
     settings (percentile None, the controls root) are ``distance`` and ``random`` rows at
     their own percentiles ``percentile_of[None][method]``, distance at its atom with its
-    probability of sending there in ``send_at_atom``. Rows are sorted by method (paper
-    order), then percentile. Every row is evaluated on the same seed resamples. Loads and
+    probability of sending there in ``send_at_atom``. With ``sweep_steps`` (each root's
+    collected step log) a swept row's ``attempted_infinite_mean`` is ``infinite_load``.
+    Rows are sorted by method (paper order), then percentile. Every row is evaluated on the same seed resamples. Loads and
     errors are at their committed resolution (``numerics.commit``); thresholds are the
     snapped ones.
     """
     base = no_handshake(point_cells)
     always = base[base["method"] == "always"]
     boot = inference.seed_bootstrap(always["seed"], n_resamples, seed)
-    endpoint = {"percentile": np.nan, "threshold": np.nan, "send_at_atom": np.nan}
+    endpoint = {"percentile": np.nan, "threshold": np.nan, "send_at_atom": np.nan, "attempted_infinite_mean": np.nan}
     rows = [_row(m, base[base["method"] == m], always, boot) | endpoint for m in ENDPOINTS]
     for pct, cells in sweep.items():
         swept = no_handshake(cells)
@@ -102,12 +112,15 @@ def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_r
                 "percentile": pct if pct is not None else (percentile_of or {})[pct][method],
                 "threshold": threshold_for(method, thresholds[pct]),
                 "send_at_atom": send_at_atom(method) if send_at_atom(method) is not None else np.nan,
+                "attempted_infinite_mean": (np.nan if sweep_steps is None
+                                            else infinite_load(sweep_steps[pct], method, len(no_handshake(own)))),
             }
             rows.append(_row(family(method), own, always, boot) | setting)
     table = pd.DataFrame(rows)[COLUMNS]
     rank = {m: i for i, m in enumerate(method_order(table["method"]))}
     ordered = table.assign(_rank=table["method"].map(rank)).sort_values(["_rank", "percentile"], kind="stable")
-    ordered = commit_columns(ordered, ["attempted_mean", "attempted_ci_low", "attempted_ci_high"], "count")
+    ordered = commit_columns(
+        ordered, ["attempted_mean", "attempted_ci_low", "attempted_ci_high", "attempted_infinite_mean"], "count")
     ordered = commit_columns(ordered, [c for columns in ERROR_COLUMNS.values() for c in columns], "pct")
     return ordered.drop(columns="_rank").reset_index(drop=True)
 

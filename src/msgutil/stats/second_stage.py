@@ -1,0 +1,93 @@
+"""The second stage of seeds: how many seeds each study point and frontier gets, from the
+first stage's spread alone (docs/interpretations.md, "Second stage of seeds").
+
+For an estimand with margin δ whose first-stage 95% CI at n1 seeds has width W (high −
+low), the CI at n seeds is taken to have width W √(n1 / n), and the rule asks for the
+fewest n at which that width falls below δ. A CI narrower than δ decides whatever its
+estimate: if it holds 0 it lies within (−δ, δ) (negligible), otherwise it excludes 0.
+For a frontier comparison W is its widest gap over the common loads (the gap at a load
+holds every difference both CIs allow, ``msgutil.stats.controls``). A point gets the
+largest such n among its estimands that ask for at most ``cap`` seeds, and never fewer
+than n1; the estimands that ask for more are listed as beyond the cap. The rule reads
+no estimate and no verdict; the plan keeps the first stage's verdicts only so that the
+reports can say which changed.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+
+from msgutil.stats import margins
+
+RULE = "fewest seeds at which the 95% CI (or the widest gap) would be narrower than its margin"
+
+
+def seeds_for_width(width: float, margin: float, n_seeds: int) -> float:
+    """The fewest seeds n at which a CI of ``width`` at ``n_seeds`` seeds, shrunk as 1/√n,
+    would be narrower than ``margin``: n_seeds for a width already below it; NaN for an
+    undefined width or margin."""
+    if not (math.isfinite(width) and math.isfinite(margin) and margin > 0):
+        return math.nan
+    if width < margin:
+        return float(n_seeds)
+    return margins.seeds_for_scale(n_seeds, margin / width)
+
+
+def claim_estimands(point: str, claims: pd.DataFrame, n_seeds: int) -> list[dict]:
+    """One estimand per claim of a point's claims.csv frame that has a margin and a CI."""
+    rows = claims[claims["margin"].notna() & claims["ci_low"].notna() & claims["ci_high"].notna()]
+    return [{"point": point, "kind": "claim", "estimand": r.claim, "width": float(r.ci_high - r.ci_low),
+             "margin": float(r.margin), "seeds": seeds_for_width(r.ci_high - r.ci_low, r.margin, n_seeds),
+             "first_stage_verdict": r.verdict}
+            for r in rows.itertuples()]
+
+
+def comparison_estimands(point: str, comparisons: pd.DataFrame, n_seeds: int) -> list[dict]:
+    """One estimand per equal-load comparison of a point's frontier_comparisons.csv frame that
+    has common loads (``controls.compare``'s largest_width)."""
+    rows = comparisons[comparisons["n_loads"] > 0]
+    return [{"point": point, "kind": "frontier", "estimand": f"{r.method}_vs_{r.control}_{r.error}",
+             "width": float(r.largest_width), "margin": float(r.margin),
+             "seeds": seeds_for_width(r.largest_width, r.margin, n_seeds), "first_stage_verdict": r.statement}
+            for r in rows.itertuples()]
+
+
+def point_seeds(estimands: list[dict], n_seeds: int, cap: int) -> int:
+    """The seeds a point gets: the largest ``seeds`` of its estimands at most ``cap``, at least ``n_seeds``."""
+    asked = [e["seeds"] for e in estimands if math.isfinite(e["seeds"]) and e["seeds"] <= cap]
+    return int(max([n_seeds, *asked]))
+
+
+def plan(claims: dict, comparisons: dict, n_seeds: int, cap: int) -> dict:
+    """The second stage from the first stage's claims ({point: claims.csv frame}) and frontier
+    comparisons ({point: frontier_comparisons.csv frame}) at ``n_seeds`` seeds: {rule, cap,
+    first_stage_seeds, points: {point: seeds}, frontier: {point: seeds}, estimands: [...]}.
+    A frontier point's study point gets at least its frontier's seeds (the frontier pairs
+    its cells with the point's Always cells seed by seed)."""
+    by_claims = {p: claim_estimands(p, frame, n_seeds) for p, frame in claims.items()}
+    by_frontier = {p: comparison_estimands(p, frame, n_seeds) for p, frame in comparisons.items()}
+    frontier = {p: point_seeds(e, n_seeds, cap) for p, e in by_frontier.items()}
+    points = {p: max(point_seeds(e, n_seeds, cap), frontier.get(p, n_seeds)) for p, e in by_claims.items()}
+    estimands = [e | {"within_cap": bool(math.isfinite(e["seeds"]) and e["seeds"] <= cap)}
+                 for rows in [*by_claims.values(), *by_frontier.values()] for e in rows]
+    return {"rule": RULE, "cap": int(cap), "first_stage_seeds": int(n_seeds), "points": points,
+            "frontier": frontier, "estimands": estimands}
+
+
+def changed_verdicts(plan_: dict, claims: dict, comparisons: dict) -> list[dict]:
+    """The estimands whose verdict (claims) or statement (frontier) now differs from the first
+    stage's in ``plan_``: {point, kind, estimand, first_stage, now}."""
+    now = {}
+    for point, frame in claims.items():
+        now |= {(point, "claim", r.claim): r.verdict for r in frame.itertuples()}
+    for point, frame in comparisons.items():
+        now |= {(point, "frontier", f"{r.method}_vs_{r.control}_{r.error}"): r.statement for r in frame.itertuples()}
+    out = []
+    for e in plan_["estimands"]:
+        key = (e["point"], e["kind"], e["estimand"])
+        if key in now and now[key] != e["first_stage_verdict"]:
+            out.append({"point": e["point"], "kind": e["kind"], "estimand": e["estimand"],
+                        "first_stage": e["first_stage_verdict"], "now": now[key]})
+    return out

@@ -1,0 +1,125 @@
+"""The second stage of seeds: the width-only rule, the plan per point, and its config."""
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from msgutil.config import ConfigError, study_points, validate
+from msgutil.stats import second_stage
+
+
+def claims(widths, margin=1.0, estimates=None, verdicts=None):
+    n = len(widths)
+    estimates = np.zeros(n) if estimates is None else np.asarray(estimates, dtype=float)
+    return pd.DataFrame({
+        "claim": [f"c{i}" for i in range(n)], "estimate": estimates,
+        "ci_low": estimates - np.asarray(widths) / 2, "ci_high": estimates + np.asarray(widths) / 2,
+        "margin": margin, "verdict": verdicts or ["inconclusive"] * n,
+    })
+
+
+@pytest.mark.parametrize("width", [1.0, 1.5, 2.0, 3.7])
+def test_the_seeds_are_the_fewest_at_which_the_width_falls_below_the_margin(width):
+    n = second_stage.seeds_for_width(width, 1.0, 30)
+    assert width * math.sqrt(30 / n) < 1.0
+    assert width * math.sqrt(30 / (n - 1)) >= 1.0
+    assert second_stage.seeds_for_width(2.0, 1.0, 30) == 121  # 30 (2 / 1)^2 = 120 is not below: 121
+
+
+def test_a_width_already_below_the_margin_needs_no_more_seeds():
+    assert second_stage.seeds_for_width(0.5, 1.0, 30) == 30
+    assert math.isnan(second_stage.seeds_for_width(math.nan, 1.0, 30))
+
+
+def test_a_ci_narrower_than_its_margin_decides_whatever_its_estimate():
+    # the reason for the rule: inside (-d, d) if it holds 0, else it excludes 0
+    for estimate in np.linspace(-2, 2, 81):
+        low, high = estimate - 0.45, estimate + 0.5  # width 0.95 < 1
+        assert (-1 < low and high < 1) or low > 0 or high < 0
+
+
+def test_a_point_gets_the_largest_seeds_within_the_cap_and_the_rest_is_beyond_it():
+    frame = claims([0.5, 1.5, 2.0, 5.0])  # 30, 68, 121, 751 seeds
+    plan = second_stage.plan({"a": frame}, {}, 30, 150)
+    assert plan["points"] == {"a": 121}
+    beyond = [e["estimand"] for e in plan["estimands"] if not e["within_cap"]]
+    assert beyond == ["c3"]
+    assert second_stage.plan({"a": frame}, {}, 30, 100)["points"] == {"a": 68}
+    assert second_stage.plan({"a": claims([0.5])}, {}, 30, 150)["points"] == {"a": 30}
+
+
+def test_the_plan_reads_no_estimate_and_no_verdict():
+    widths = [0.5, 1.5, 2.0, 5.0]
+    one = second_stage.plan({"a": claims(widths)}, {}, 30, 150)
+    other = second_stage.plan({"a": claims(widths, estimates=[3, -1, 0.2, 9], verdicts=["negligible"] * 4)}, {},
+                              30, 150)
+    assert one["points"] == other["points"]
+    assert [e["seeds"] for e in one["estimands"]] == [e["seeds"] for e in other["estimands"]]
+
+
+def comparisons(widths, margin=1.0):
+    n = len(widths)
+    return pd.DataFrame({"method": ["action"] * n, "control": [f"c{i}" for i in range(n)],
+                         "error": "rmse_change_pct", "n_loads": [3] * (n - 1) + [0],
+                         "largest_width": widths, "margin": margin, "statement": "cannot be told"})
+
+
+def test_a_frontier_points_study_point_gets_at_least_its_frontiers_seeds():
+    plan = second_stage.plan({"a": claims([0.5]), "b": claims([0.5])}, {"a": comparisons([2.0, 9.0])}, 30, 150)
+    assert plan["frontier"] == {"a": 121}  # the comparison without a common load is no estimand
+    assert plan["points"] == {"a": 121, "b": 30}
+
+
+def test_changed_verdicts_compare_the_first_stage_with_now():
+    plan = second_stage.plan({"a": claims([2.0, 2.0])}, {}, 30, 150)
+    now = claims([1.0, 1.0], verdicts=["negligible", "inconclusive"])
+    assert second_stage.changed_verdicts(plan, {"a": now}, {}) == [
+        {"point": "a", "kind": "claim", "estimand": "c0", "first_stage": "inconclusive", "now": "negligible"}]
+
+
+def write_plan(path, points, first=30):
+    path.write_text(yaml.safe_dump({"first_stage_seeds": first, "points": points}))
+    return str(path)
+
+
+def study(plan, cap=150):
+    return validate({"study": {"points": {"a": {}, "b": {}}, "match": None, "match_team": None,
+                               "second_stage": {"plan": plan, "cap": cap}}})
+
+
+def test_a_plan_sets_each_points_seeds(tmp_path):
+    points = study_points(study(write_plan(tmp_path / "plan.yaml", {"a": 45})))
+    assert points["a"]["experiment"]["seeds"] == list(range(45))
+    assert points["b"]["experiment"]["seeds"] == list(range(30))
+    assert study_points(study(None))["a"]["experiment"]["seeds"] == list(range(30))
+
+
+@pytest.mark.parametrize("points, first, message", [
+    ({"a": 45}, 20, "made from 20 first-stage seeds"),
+    ({"z": 45}, 30, r"not study points: \['z'\]"),
+    ({"a": 151}, 30, r"outside \[study.seeds, study.second_stage.cap\]"),
+])
+def test_a_bad_plan_fails_naming_the_key(tmp_path, points, first, message):
+    with pytest.raises(ConfigError, match=rf"study\.second_stage\.plan: .*{message}"):
+        study_points(study(write_plan(tmp_path / "plan.yaml", points, first)))
+    with pytest.raises(ConfigError, match=r"study\.second_stage\.plan: .* is not a readable plan"):
+        study_points(study(str(tmp_path / "missing.yaml")))
+
+
+def test_the_reports_say_the_rule_the_seeds_and_what_changed():
+    from markdown_text import rough_edges  # noqa: PLC0415
+
+    from msgutil.reports.study import second_stage_lines  # noqa: PLC0415
+
+    plan = second_stage.plan({"a": claims([2.0, 9.0]), "b": claims([0.5])}, {}, 30, 150)
+    now = {"a": claims([1.0, 4.0], verdicts=["negligible", "inconclusive"]), "b": claims([0.4])}
+    text = "\n".join(second_stage_lines(plan, second_stage.changed_verdicts(plan, now, {}), "claim"))
+    assert "| `a` | 121 |" in text and "| `b` | 30 |" in text
+    assert "1 estimand would need more than 150 seeds" in text
+    assert "- `a` `c0`: inconclusive → **negligible**" in text and "`c1`" not in text
+    assert rough_edges(text) == []
+    unchanged = "\n".join(second_stage_lines(plan, [], "claim"))
+    assert "No verdict changed between the stages." in unchanged
