@@ -1,6 +1,7 @@
 # A tiny study for CI and quick checks: the small configuration, three points (one of them
 # a GP reading), two seeds, a 2-candidate matched-environment grid, a 2-candidate
-# team-matched grid (10 seeds of Always and Never) and a 3-percentile frontier. On top of
+# team-matched grid (10 seeds of Always and Never) and a 3-percentile frontier with a small
+# controls root. On top of
 # config/config.yaml and config/small.yaml:
 #   snakemake --cores 2 study frontier --configfile config/config.yaml config/small.yaml config/small_study.yaml
 study:
@@ -33,3 +34,7 @@ frontier:
   percentiles: [0, 50, 95]
   random_probabilities: [1.0, 0.5, 0.05]   # the random control in the same three roots
   points: [default]
+  dense_controls:                          # one setting of each kind in the controls root
+    distance_percentiles: [75]
+    send_at_atom: [0.5]
+    random_probabilities: [0.25]

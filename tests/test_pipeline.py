@@ -283,7 +283,16 @@ def test_tiny_study_frontier_end_points(tiny_study):
     swept = table[table["percentile"].notna()]
     assert set(swept["method"]) == {"action", "ego_reward", "reward", "distance", "random"}
     random = swept[swept["method"] == "random"].sort_values("percentile")
-    assert random["threshold"].tolist() == [0.0, 0.5, 0.95]  # p = 1, 0.5, 0.05 in roots p0, p50, p95
+    # p = 1, 0.5, 0.05 in roots p0, p50, p95, and 0.25 in the controls root
+    assert random["threshold"].tolist() == [0.0, 0.5, 0.75, 0.95]
+    distance = swept[swept["method"] == "distance"]
+    atom = distance[distance["send_at_atom"].notna()]
+    assert atom["send_at_atom"].tolist() == [0.5] and atom["threshold"].tolist() == [0.5]  # U = p_success(r)
+    assert 75 in distance["percentile"].tolist()  # distance_q75
+    # Ego-reward's utility is always finite; a load's part of infinite utility is part of it
+    assert (swept.loc[swept["method"] == "ego_reward", "attempted_infinite_mean"] == 0).all()
+    assert (swept["attempted_infinite_mean"] <= swept["attempted_mean"]).all()
+    assert (swept.loc[swept["percentile"] == 0, "attempted_infinite_mean"].notna()).all()
     for method, rows in swept.groupby("method"):
         rows = rows.sort_values("percentile")
         assert rows["attempted_mean"].iloc[0] == always, method  # percentile 0: T = 0 sends all
