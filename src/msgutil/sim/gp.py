@@ -124,11 +124,11 @@ class Scatter:
         return np.bincount(self.flat, weights=z, minlength=self.shape[0] * self.shape[1]).reshape(self.shape)
 
 
-def _posterior_mean(lattice: Lattice, scatter: Scatter, alpha: np.ndarray) -> np.ndarray:
-    """(ny, nx) read-only m + K(X#, X) alpha for weights alpha (n,) at the scattered points."""
+def _posterior_mean(lattice: Lattice, scatter: Scatter, alpha: np.ndarray, prior_mean: float) -> np.ndarray:
+    """(ny, nx) read-only m + K(X#, X) alpha for weights alpha (n,) at the scattered points, m = prior_mean."""
     out = lattice.Ky[:, scatter.used_rows] @ scatter.sum_at(alpha) @ lattice.Kx[:, scatter.used_cols].T
     out *= lattice.hyper.signal_var  # m + s^2 (...), in place
-    out += lattice.hyper.mean
+    out += prior_mean
     out.flags.writeable = False
     return out
 
@@ -146,7 +146,13 @@ class LatticeGP:
     A model memoises L^-1 K(X, P) for the point sets P it was asked about; a
     model made by ``extend`` derives its own from the nearest of its
     ANCESTOR_MEMOS ancestors that knew P, in O(n m |P|) for the m rows added since.
+    The prior mean is the constant hyper.mean (``prior_mean``); ``SampleMeanGP`` reads it
+    from the data instead.
     """
+
+    # Adding Y = mu(X) at any X leaves the posterior mean over X# unchanged (the residual
+    # Y - mu(X) is 0), so greedy planning's d is 0 (``msgutil.sim.planner.planning_scores``).
+    fixed_prior_mean = True
 
     def __init__(self, lattice: Lattice, rows=None, cols=None, y=None, blocks=(), white=None, ancestors=()):
         self.lattice = lattice
@@ -248,7 +254,7 @@ class LatticeGP:
                 f"{hyp.signal_var:g}, noise variance {hyp.noise_var:g})"
             ) from None
         resid = y - hyp.mean - cross.T @ self.white
-        return LatticeGP(
+        return type(self)(
             lat,
             np.concatenate([self.rows, rows]),
             np.concatenate([self.cols, cols]),
@@ -258,21 +264,30 @@ class LatticeGP:
             ancestors=((self._whitened,) + self._ancestor_whitened)[:ANCESTOR_MEMOS],
         )
 
-    @cached_property
-    def alpha(self) -> np.ndarray:
-        """(n,) weights (K + noise I)^-1 (y - mean) = L^-T white, by block back substitution."""
-        alpha = np.empty(self.n)
-        pending = np.zeros(self.n)  # sum over later blocks c of L[c, :]^T alpha_c
+    @property
+    def prior_mean(self) -> float:
+        """The constant prior mean m of this model: hyper.mean."""
+        return self.lattice.hyper.mean
+
+    def _back(self, rhs: np.ndarray) -> np.ndarray:
+        """(n,) L^-T rhs for rhs (n,), by block back substitution."""
+        out = np.empty(self.n)
+        pending = np.zeros(self.n)  # sum over later blocks c of L[c, :]^T out_c
         for lower, corner in reversed(self.blocks):
             start, stop = lower.shape[1], lower.shape[1] + len(corner)
-            alpha[start:stop] = _solve_lower(corner, self.white[start:stop] - pending[start:stop], trans=1)
-            pending[:start] += lower.T @ alpha[start:stop]
-        return alpha
+            out[start:stop] = _solve_lower(corner, rhs[start:stop] - pending[start:stop], trans=1)
+            pending[:start] += lower.T @ out[start:stop]
+        return out
+
+    @cached_property
+    def alpha(self) -> np.ndarray:
+        """(n,) weights (K + noise I)^-1 (y - mean) = L^-T white."""
+        return self._back(self.white)
 
     @cached_property
     def mean_lattice(self) -> np.ndarray:
         """(ny, nx) posterior mean at every lattice point (read-only)."""
-        return _posterior_mean(self.lattice, Scatter(self.rows, self.cols), self.alpha)
+        return _posterior_mean(self.lattice, Scatter(self.rows, self.cols), self.alpha, self.prior_mean)
 
     @staticmethod
     def pooled_mean_lattice(lattice: Lattice, rows, cols, y) -> np.ndarray:
@@ -302,7 +317,7 @@ class LatticeGP:
                 f"{POOLED_CG_RTOL} (scipy cg info {info}; length scale {hyp.length_scale_m:g} m, "
                 f"noise variance {hyp.noise_var:g})"
             )
-        return _posterior_mean(lattice, scatter, alpha)
+        return _posterior_mean(lattice, scatter, alpha, hyp.mean)
 
     def variance(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         """(m,) posterior variance of the latent field at lattice points (rows, cols: (m,))."""
@@ -318,7 +333,7 @@ class LatticeGP:
     def predict(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         """(m,) posterior mean at lattice points, by a direct kernel product."""
         cross = self.lattice.kernel(rows, cols, self.rows, self.cols)
-        return self.lattice.hyper.mean + cross @ self.alpha
+        return self.prior_mean + cross @ self.alpha
 
     def log_marginal_likelihood(self) -> float:
         """log p(y | hyperparameters)."""
@@ -327,3 +342,40 @@ class LatticeGP:
             - sum(np.log(np.diag(corner)).sum() for _, corner in self.blocks)
             - 0.5 * self.n * np.log(2 * np.pi)
         )
+
+
+class SampleMeanGP(LatticeGP):
+    """A LatticeGP whose prior mean is the sample mean of its own observations
+    (planner.reads_values): m = mean(y), hyper.mean while the model holds no data.
+
+    The mean part of scikit-learn's ``normalize_y`` (not its division by the sample
+    standard deviation): the kernel and the variances are LatticeGP's. The Cholesky
+    factor does not depend on the mean, so the model keeps LatticeGP's blocks and white
+    (L^-1 (y - hyper.mean)) and also whitens the ones vector, white1: (n,) = L^-1 1; then
+    alpha = L^-T (white - (m - hyper.mean) white1) = (K + noise I)^-1 (y - m).
+    ``log_marginal_likelihood`` stays LatticeGP's, at the prior mean hyper.mean.
+    """
+
+    # Adding Y = mu(X) moves the sample mean, hence the posterior mean over X#: d != 0.
+    fixed_prior_mean = False
+
+    def __init__(self, lattice: Lattice, rows=None, cols=None, y=None, blocks=(), white=None, ancestors=()):
+        super().__init__(lattice, rows, cols, y, blocks, white, ancestors)
+        self.white1 = np.zeros(0)  # set by ``extend_parts`` for the block it adds
+
+    def extend_parts(self, parts) -> SampleMeanGP:
+        """LatticeGP's ``extend_parts``, with white1 grown by the new block."""
+        child = super().extend_parts(parts)
+        lower, corner = child.blocks[-1]
+        child.white1 = np.concatenate([self.white1, _solve_lower(corner, 1.0 - lower @ self.white1)])
+        return child
+
+    @property
+    def prior_mean(self) -> float:
+        """The sample mean of the observations (hyper.mean with none)."""
+        return float(self.y.mean()) if self.n else self.lattice.hyper.mean
+
+    @cached_property
+    def alpha(self) -> np.ndarray:
+        """(n,) weights (K + noise I)^-1 (y - mean(y))."""
+        return self._back(self.white - (self.prior_mean - self.lattice.hyper.mean) * self.white1)
