@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from msgutil.data.field import Field
-from msgutil.sim.gp import Hyper, Lattice, LatticeGP, NumericalError
+from msgutil.sim.gp import Hyper, Lattice, LatticeGP, NumericalError, SampleMeanGP
 from msgutil.sim.controls import MethodError, weighted
 from msgutil.sim.network import delivered, p_estimated
 from msgutil.sim.objective import Objective
@@ -29,7 +29,7 @@ MAX_LAUNCH_DRAWS = 10_000
 
 @dataclass(frozen=True)
 class MissionSpec:
-    """Parameters shared by every cell (config sections mission, network, sensor)."""
+    """Parameters shared by every cell (config sections mission, network, sensor, planner)."""
 
     n_robots: int = 4
     budget: int = 10
@@ -40,9 +40,12 @@ class MissionSpec:
     radius_m: float = 15.0
     noise_sd: float = 0.05
     distance_unit: str = "m"  # unit of radius_m, 1 / eta and every robot distance: "m" or "cells"
+    reads_values: bool = False  # in-mission models take the sample-mean prior (SampleMeanGP)
 
     @classmethod
     def from_config(cls, config: dict) -> MissionSpec:
+        """The spec of a configuration, or of the keys a rule passes: the workflow passes the
+        planner section only where planner.reads_values is true (workflow/rules/config.smk)."""
         m, net = config["mission"], config["network"]
         return cls(
             n_robots=m["n_robots"],
@@ -54,6 +57,7 @@ class MissionSpec:
             radius_m=net["radius_m"],
             noise_sd=config["sensor"]["noise_sd"],
             distance_unit=net["distance_unit"],
+            reads_values=config.get("planner", {}).get("reads_values", False),
         )
 
 
@@ -188,9 +192,13 @@ def run_mission(
 
     gp_class, objective_class and utilities (a name -> utility mapping replacing
     the registry) let tests run the same mission on the slow reference
-    implementation (msgutil.sim.reference); custom_methods ({name: 'module:attr'},
-    config experiment.custom_methods) names users' own methods; keep_state keeps the
-    final robots and the first-hand measurements in the result.
+    implementation (msgutil.sim.reference). With spec.reads_values every in-mission
+    model (a robot's own and its beliefs of teammates) is a SampleMeanGP, so planning
+    scores moves by the general eq. 4 (``msgutil.sim.planner.planning_scores``); the
+    final estimate (eq. 5) stays gp_class's, which must then be LatticeGP.
+    custom_methods ({name: 'module:attr'}, config experiment.custom_methods) names
+    users' own methods; keep_state keeps the final robots and the first-hand
+    measurements in the result.
     """
     if utilities is None:
         def lookup(name):
@@ -204,7 +212,9 @@ def run_mission(
     lattice = Lattice(field.x_m, field.y_m, hyper)
     grid = grid_of(field, spec.distance_unit)
     ctx = Context(grid, objective_class(quantiles, field.valid_points(), spec.objective_c), spec.tie_rtol, int(seed))
-    prior = gp_class(lattice)
+    if spec.reads_values and gp_class is not LatticeGP:
+        raise ValueError(f"spec.reads_values needs gp_class LatticeGP, not {gp_class.__name__}")
+    prior = (SampleMeanGP if spec.reads_values else gp_class)(lattice)
     starts = launch_cells(field.cell_valid, spec.n_robots, spec.spread_alpha, seed)
     n = spec.n_robots
     robots = [

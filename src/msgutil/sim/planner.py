@@ -11,10 +11,6 @@ from msgutil.sim.objective import Objective
 
 # (d_row, d_col): +x, -x, +y, -y
 MOVES = ((0, 1), (0, -1), (1, 0), (-1, 0))
-# eq. 4 scores a move with Y = mu(X) under fixed hyperparameters, so d = 0 and a plan reads
-# the model's variances only, never its values or the quantile set (``planning_scores``).
-# Cell sharing relies on it (msgutil.experiment.sharing); planning that reads values sets it True.
-PLAN_READS_QUANTILES = False
 
 
 class Grid:
@@ -55,11 +51,13 @@ class Grid:
 def planning_scores(gp: LatticeGP, candidates, grid: Grid, objective: Objective, exact=False):
     """(len(candidates),) eq. 4 scores f(X; mu(X), GP) of measuring at each candidate cell.
 
-    With Y = mu_before(X) and fixed hyperparameters the posterior mean does not
-    change, so d = 0 and f reduces to the variance term; exact=True evaluates
-    the general formula instead (tests prove the two agree).
+    With Y = mu_before(X), fixed hyperparameters and a fixed prior mean
+    (``gp.fixed_prior_mean``) the posterior mean does not change, so d = 0 and f
+    reduces to the variance term, which reads neither the values nor the quantile set.
+    A model whose prior mean reads its data (``SampleMeanGP``, planner.reads_values)
+    and exact=True evaluate the general formula (tests prove the two agree where d = 0).
     """
-    if not exact:
+    if not exact and gp.fixed_prior_mean:
         return objective.variance_terms(gp, [grid.points(cell) for cell in candidates])
     scores = []
     for cell in candidates:

@@ -53,6 +53,8 @@ class DenseGP:
     Coordinates are metres, (x_m[col], y_m[row]).
     """
 
+    fixed_prior_mean = True  # the constant hyper.mean, as LatticeGP's (planning's d = 0)
+
     def __init__(self, lattice: Lattice, rows=None, cols=None, y=None):
         self.lattice = lattice
         self.rows = np.zeros(0, dtype=np.intp) if rows is None else np.asarray(rows, dtype=np.intp)
