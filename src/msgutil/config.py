@@ -385,16 +385,22 @@ def match_team_candidates(config: dict) -> dict:
     }
 
 
+# What the study report's label of a model reading adds where planning reads values.
+READS_VALUES_LABEL = ", planning reads values"
+
+
 def model_reading(name: str, config: dict) -> str:
     """Study point ``name``'s GP model reading, as the study report labels it: "pilot fit", or what it holds
-    (the rest is the free pilot fit's), e.g. "ℓ = 20 m held"."""
+    (the rest is the free pilot fit's), e.g. "ℓ = 20 m held"; with planner.reads_values
+    READS_VALUES_LABEL follows, e.g. "ℓ = 40 m held, planning reads values"."""
+    suffix = READS_VALUES_LABEL if config["planner"]["reads_values"] else ""
     if config["gp"]["source"] == "fixed":
-        return "fixed hyperparameters"
+        return "fixed hyperparameters" + suffix
     if name == TEAM_MATCHED:
-        return "team-matched ℓ"
+        return "team-matched ℓ" + suffix
     names = {"length_scale_m": "ℓ = {:g} m", "signal_var": "σ² = {:g}", "mean": "mean {:g}"}
     held = [names[k].format(v) for k, v in sorted(config["gp"]["fixed"].items())]
-    return " and ".join(held) + " held" if held else "pilot fit"
+    return (" and ".join(held) + " held" if held else "pilot fit") + suffix
 
 
 def output_path(config: dict, name: str) -> str:

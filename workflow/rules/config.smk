@@ -179,11 +179,32 @@ RULE_KEYS = {
 }
 
 
+# The rules that read planner.reads_values (besides their RULE_KEYS; ``with_planner``).
+PLANNER_RULES = ("calibrate", "simulate")
+
+
 def params_for(rule_name):
-    """A params function: the keys RULE_KEYS[rule_name] of the job's root configuration."""
-    return lambda wildcards: with_sources(
-        subset(ROOTS[wildcards.root], RULE_KEYS[rule_name])
-    )
+    """A params function: the keys RULE_KEYS[rule_name] of the job's root configuration
+    (plus its planner section for PLANNER_RULES, ``with_planner``)."""
+
+    def params(wildcards):
+        cfg = ROOTS[wildcards.root]
+        keys = subset(cfg, RULE_KEYS[rule_name])
+        return with_sources(
+            with_planner(keys, cfg) if rule_name in PLANNER_RULES else keys
+        )
+
+    return params
+
+
+def with_planner(params, cfg):
+    """A rule's config params plus cfg's planner section where planning reads values
+    (planner.reads_values true); with the default the params are returned unchanged, so
+    the runs made before the key existed plan the same jobs (msgutil.sim.mission.MissionSpec
+    reads the missing section as the default)."""
+    if not cfg["planner"]["reads_values"]:
+        return params
+    return params | {"planner": dict(cfg["planner"])}
 
 
 _source_hash = functools.cache(source_hash)

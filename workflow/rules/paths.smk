@@ -69,18 +69,22 @@ def cell_paths(root, suffix):
 
 def batch_config(root, batch):
     """The config keys a batch of cells reads: the mission, its cells' quantile sets and
-    users' methods (with their sources' hashes, ``with_sources``)."""
+    users' methods (with their sources' hashes, ``with_sources``), and the planner section
+    where planning reads values (``with_planner``)."""
     cfg = ROOTS[root]
     sets = sorted({cell.quantile_set for cell in batch})
     custom = sorted(
         {c.method for c in batch} & set(cfg["experiment"]["custom_methods"])
     )
     return with_sources(
-        subset(
+        with_planner(
+            subset(
+                cfg,
+                RULE_KEYS["simulate"]
+                + [f"experiment.quantile_sets.{q}" for q in sets]
+                + [f"experiment.custom_methods.{m}" for m in custom],
+            ),
             cfg,
-            RULE_KEYS["simulate"]
-            + [f"experiment.quantile_sets.{q}" for q in sets]
-            + [f"experiment.custom_methods.{m}" for m in custom],
         )
     )
 

@@ -191,6 +191,21 @@ properties:
       spread_alpha: {description: "Initial spread alpha: robots start in a square of side ceil(alpha G) cells around the launch cell.", type: number, exclusiveMinimum: 0, maximum: 1, default: 0.2}
       objective_c: {description: c, the weight of the variance term of the objective (eq. 2)., type: number, minimum: 0, default: 1.0e-6}
       tie_rtol: {description: Planner scores within this relative distance of the best are ties (broken by the robot's RNG)., type: number, minimum: 0, default: 1.0e-9}
+  planner:
+    description: The model reading greedy planning (eq. 4) scores moves under.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      reads_values:
+        description: >
+          false = every model's prior mean is the constant gp mean, so planning's d is 0 and it
+          reads only the variances; true = every in-mission model's prior mean is the sample
+          mean of its own observations (the empty model keeps gp mean), so planning scores the
+          general eq. 4, which reads the values and the quantile set. The final estimate
+          (eq. 5) keeps the constant mean either way; thresholds are calibrated under it.
+        type: boolean
+        default: false
   network:
     type: object
     additionalProperties: false
@@ -507,6 +522,11 @@ properties:
             gp: {fixed: {length_scale_m: 40}}
           gp_zero_mean:
             gp: {fixed: {mean: 0}}
+          reads_values:
+            planner: {reads_values: true}
+          reads_values_l40:
+            planner: {reads_values: true}
+            gp: {fixed: {length_scale_m: 40}}
       match_team:
         description: >
           The team-matched environment (point `team_matched`): over GP length scales crossed
