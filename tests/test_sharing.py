@@ -9,11 +9,12 @@ method that does not declare, thresholds that differ between quantile sets.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 from msgutil import config
 from msgutil.experiment import cells as experiment, sharing
-from msgutil.sim import planner
+from msgutil.sim.mission import MissionSpec
 from msgutil.stages import calibration as calibration_stages, data as data_stages
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -88,12 +89,30 @@ def test_only_what_a_method_does_not_read_is_shared():
                      "random_p25": 3, "random_p50": 3, "random_p75": 3, "closeness": 3}
 
 
-def test_planning_that_reads_values_shares_no_quantile_set(monkeypatch):
-    monkeypatch.setattr(planner, "PLAN_READS_QUANTILES", True)
-    cfg = _config()
-    groups = sharing.groups(experiment.cells(cfg), cfg["experiment"]["custom_methods"])
+def test_planning_that_reads_values_shares_no_quantile_set():
+    cfg = config.validate(config.deep_merge(_config(), {"planner": {"reads_values": True}}))
+    groups = experiment.shared_groups(cfg)
     assert not any(_spans(g, "quantile_set") for g in groups)
     assert any(_spans(g, "handshake") for g in groups)  # the handshake twins still are
+    off = experiment.shared_groups(_config())
+    assert any(_spans(g, "quantile_set") for g in off) and len(groups) > len(off)
+    batch = [c for g in groups for c in g]  # the batch job reads the reading from its params
+    assert sharing.groups(batch, cfg["experiment"]["custom_methods"],
+                          plan_reads_values=MissionSpec.from_config(cfg).reads_values) == groups
+
+
+def test_derived_cells_equal_simulated_cells_when_planning_reads_values(tmp_path):
+    cfg = config.validate(config.deep_merge(_config(seeds=[0], methods=["always", "never"], controls=[]),
+                                            {"planner": {"reads_values": True}}))
+    inputs = _calibrated(cfg, tmp_path / "calibration")
+    shared = _written(cfg, inputs, experiment.batches(cfg), tmp_path / "shared", share=True)
+    simulated = _written(cfg, inputs, [experiment.cells(cfg)], tmp_path / "simulated", share=False)
+    assert shared == simulated
+    paths = {}
+    for name, data in simulated.items():
+        if name.endswith(".json") and "/always/no_handshake/" in name:
+            paths[name.split("/")[0]] = json.loads(data)["paths"]
+    assert len(set(map(str, paths.values()))) > 1  # planning read the quantile set: Always's paths differ
 
 
 def test_a_users_method_is_shared_only_if_it_declares_it():

@@ -76,7 +76,8 @@ def cells(config: dict) -> list[Cell]:
 def shared_groups(config: dict) -> list[list[Cell]]:
     """The cells of ``cells(config)`` in groups that share a trajectory (``sharing.groups``):
     one cell of each group is simulated and the others derived."""
-    return sharing.groups(cells(config), config["experiment"]["custom_methods"])
+    plan_reads_values = MissionSpec.from_config(config).reads_values
+    return sharing.groups(cells(config), config["experiment"]["custom_methods"], plan_reads_values=plan_reads_values)
 
 
 def batches(config: dict, per_batch: int | None = None) -> list[list[Cell]]:
@@ -181,7 +182,8 @@ def simulate_batch(config: dict, field_npz, gp_yaml, thresholds_yaml, batch: lis
         return threshold_for(cell.method, thresholds[cell.quantile_set])
 
     custom = config["experiment"].get("custom_methods")  # a batch's config holds only its cells' methods
-    for group in sharing.groups(batch, custom, threshold_of) if share else [[cell] for cell in batch]:
+    plan_reads_values = MissionSpec.from_config(config).reads_values
+    for group in sharing.groups(batch, custom, threshold_of, plan_reads_values) if share else [[cell] for cell in batch]:
         source = run_mission_for(config, fld, hyper, threshold_of(group[0]), group[0], keep_state=len(group) > 1)
         for cell, result in sharing.derive(source, group, config["experiment"]["quantile_sets"], fld, hyper):
             write_cell(result, *outputs[cell])
