@@ -47,6 +47,9 @@ mission:
   objective_c: 1.0e-6
   tie_rtol: 1.0e-9
 
+planner:
+  reads_values: false       # true: every in-mission model's prior mean is its own sample mean
+
 network:
   eta: 0.4                  # paper: eta = 0.4
   radius_m: 15.0            # paper: r = 15.0
@@ -152,3 +155,8 @@ study:                      # `snakemake --cores 2 study`: each point is a whole
       gp: {fixed: {length_scale_m: 40}}
     gp_zero_mean:           # prior mean 0 (scikit-learn's default), the rest the free fit's
       gp: {fixed: {mean: 0}}
+    reads_values:           # planning reads values: sample-mean prior in every in-mission model
+      planner: {reads_values: true}
+    reads_values_l40:       # the same with the length scale held at 40 m (as gp_l40)
+      planner: {reads_values: true}
+      gp: {fixed: {length_scale_m: 40}}
