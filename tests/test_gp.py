@@ -6,7 +6,7 @@ from numpy.testing import assert_allclose, assert_array_equal
 from sklearn.gaussian_process import GaussianProcessRegressor
 from sklearn.gaussian_process.kernels import RBF, ConstantKernel
 
-from msgutil.sim.gp import Hyper, Lattice, LatticeGP
+from msgutil.sim.gp import Hyper, Lattice, LatticeGP, SampleMeanGP
 from msgutil.sim.reference import DenseGP
 
 
@@ -315,3 +315,57 @@ def test_whitened_continues_from_a_grandparents_memo(small_lattice, monkeypatch)
     assert asked == [child.n - grandparent.n]  # only the rows added since the grandparent
     assert_allclose(got, np.linalg.solve(child.chol, kernel(small_lattice, child.rows, child.cols, *target)),
                     rtol=1e-10, atol=1e-13)
+
+
+def sample_mean_posterior(lattice, rows, cols, y):
+    """(mean, variance) over the lattice with prior mean mean(y), by np.linalg.solve."""
+    h = lattice.hyper
+    return dense_posterior(Lattice(lattice.x_m, lattice.y_m, Hyper(h.length_scale_m, h.signal_var,
+                                                                     float(np.mean(y)), h.noise_var)), rows, cols, y)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_sample_mean_gp_equals_dense_solve_at_the_sample_mean(seed):
+    rng = np.random.default_rng(100 + seed)
+    lat = random_lattice(rng)
+    rows, cols, y = random_data(rng, lat, int(rng.integers(6, 40)))
+    y = y + rng.uniform(-1, 1)  # a sample mean away from hyper.mean
+    cut = [0, int(rng.integers(1, len(y) // 2)), int(rng.integers(len(y) // 2, len(y))), len(y)]
+    gp = SampleMeanGP(lat)  # three blocks, the second of two parts
+    gp = gp.extend(rows[:cut[1]], cols[:cut[1]], y[:cut[1]])
+    half = (cut[1] + cut[2]) // 2
+    gp = gp.extend_parts([(rows[cut[1]:half], cols[cut[1]:half], y[cut[1]:half]),
+                          (rows[half:cut[2]], cols[half:cut[2]], y[half:cut[2]])])
+    gp = gp.extend(rows[cut[2]:], cols[cut[2]:], y[cut[2]:])
+    mean, var = sample_mean_posterior(lat, rows, cols, y)
+    rr, cc = all_points(lat)
+    assert isinstance(gp, SampleMeanGP) and gp.prior_mean == pytest.approx(np.mean(y), rel=1e-14)
+    assert_allclose(gp.mean_lattice, mean, rtol=1e-9, atol=1e-12)
+    assert_allclose(gp.predict(rr, cc), mean.ravel(), rtol=1e-9, atol=1e-12)
+    assert_allclose(gp.variance(rr, cc), var.ravel(), rtol=1e-8, atol=1e-13)
+    fixed = LatticeGP(lat).extend(rows, cols, y)  # the same data under the constant prior mean
+    assert np.abs(gp.mean_lattice - fixed.mean_lattice).max() > 1e-3
+    assert_allclose(gp.variance(rr, cc), fixed.variance(rr, cc), rtol=1e-12, atol=1e-15)
+
+
+def test_empty_sample_mean_gp_keeps_the_mission_prior_mean(small_lattice):
+    gp = SampleMeanGP(small_lattice)
+    assert gp.prior_mean == small_lattice.hyper.mean
+    assert_array_equal(gp.mean_lattice, np.full(small_lattice.shape, small_lattice.hyper.mean))
+    one = gp.extend(np.array([1]), np.array([2]), np.array([0.9]))
+    assert one.prior_mean == 0.9 and gp.n == 0  # extend leaves the parent alone
+    assert one.predict(np.array([1]), np.array([2]))[0] == pytest.approx(0.9)  # m = y: no residual
+
+
+def test_own_prediction_moves_the_sample_mean_gp_only(small_lattice):
+    """Adding Y = mu(X) changes nothing under a constant prior mean; under the sample mean it
+    moves the posterior mean over X# (planning's d is then not 0)."""
+    rng = np.random.default_rng(3)
+    rows, cols, y = random_data(rng, small_lattice, 12, duplicates=False)
+    new_rows, new_cols = np.array([0, 0, 1]), np.array([0, 1, 0])
+    for cls, moves in ((LatticeGP, False), (SampleMeanGP, True)):
+        gp = cls(small_lattice).extend(rows, cols, y + 0.3)
+        after = gp.extend(new_rows, new_cols, gp.mean_lattice[new_rows, new_cols])
+        shift = np.abs(after.mean_lattice - gp.mean_lattice).max()
+        assert bool(shift > 1e-6) == moves, (cls.__name__, shift)
+        assert gp.fixed_prior_mean is not moves
