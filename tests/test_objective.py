@@ -9,7 +9,7 @@ from numpy.testing import assert_allclose, assert_array_equal
 from scipy.stats import norm
 
 from conftest import SIM_HYPER, corner_invalid, make_field
-from msgutil.sim.gp import Lattice, LatticeGP
+from msgutil.sim.gp import Lattice, LatticeGP, SampleMeanGP
 from msgutil.sim.mission import grid_of
 from msgutil.sim.objective import EXP_TINY_BELOW, INV_SQRT_2PI, Objective, _quantiles, _std_ddof1, quantile_se
 from msgutil.sim.planner import MOVES, best_moves, plan, planning_scores
@@ -306,3 +306,29 @@ def test_plan_draws_no_random_number_without_a_tie(scene):
     scores = planning_scores(gp, grid.neighbours((4, 4)), grid, objective)
     assert choice == grid.neighbours((4, 4))[int(np.argmax(scores))]
     assert choice != (4, 5)  # away from the data
+
+
+def test_planning_reads_values_under_the_sample_mean_prior(scene):
+    """The mirror-image case above under SampleMeanGP: the same data and variances, but adding
+    Y = mu(X) moves the sample mean, so d is not 0 and breaks the variance term's tie."""
+    field, lattice, grid = scene
+    objective = Objective((0.5, 0.9, 0.99), field.valid_points(), 1e-6)
+    models = {}
+    for cls in (LatticeGP, SampleMeanGP):
+        rng = np.random.default_rng(0)
+        gp = cls(lattice)
+        for cell in [(3, 3), (3, 5), (3, 3), (3, 5), (2, 4), (4, 4)]:
+            rows, cols = grid.points(cell)
+            gp = gp.extend(rows, cols, field.values[rows, cols] + rng.normal(0, 0.05, len(rows)))
+        models[cls] = gp
+    candidates = grid.neighbours((3, 4))
+    variance_only = objective.variance_terms(models[LatticeGP], [grid.points(c) for c in candidates])
+    assert_allclose(objective.variance_terms(models[SampleMeanGP], [grid.points(c) for c in candidates]),
+                    variance_only, rtol=1e-12)
+    scores = planning_scores(models[SampleMeanGP], candidates, grid, objective)
+    assert_array_equal(scores, planning_scores(models[SampleMeanGP], candidates, grid, objective, exact=True))
+    assert (scores - variance_only).min() > 10 * variance_only.max()  # d / |Q| dominates
+    before = sorted(best_moves(models[LatticeGP], (3, 4), grid, objective, 1e-9))
+    after = best_moves(models[SampleMeanGP], (3, 4), grid, objective, 1e-9)
+    assert before == [(2, 4), (4, 4)] and after != before and len(after) == 1
+    assert after[0] == candidates[int(np.argmax(scores))]
