@@ -9,8 +9,9 @@ import numpy as np
 import pytest
 
 from conftest import SIM_HYPER, corner_invalid, make_field
-from msgutil.sim.gp import Lattice, LatticeGP
-from msgutil.sim.mission import MissionSpec, grid_of, launch_cells, run_mission
+from msgutil.config import subset, validate
+from msgutil.sim.gp import Lattice, LatticeGP, SampleMeanGP
+from msgutil.sim.mission import MissionSpec, grid_of, launch_cells, pooled_mean, quantile_errors, run_mission
 from msgutil.sim.objective import Objective
 from msgutil.sim.network import p_estimated, p_success
 from msgutil.sim.reference import run_reference_mission
@@ -364,3 +365,37 @@ def test_a_cells_field_rmse_is_its_pooled_mean_against_the_field():
     assert result.summary["field_rmse"] == field_error(pooled, FIELD10)
     assert result.summary["rmse"] == quantile_errors(pooled, FIELD10, Q)[2]
     assert 0 < result.summary["field_rmse"] < 1
+
+
+def test_planner_reads_values_false_is_todays_mission():
+    """The default reading, given or left out (the workflow passes the planner section only
+    where it is true), runs the mission as before: LatticeGP models, the same cell."""
+    cfg = validate({})
+    keys = subset(cfg, ["mission", "network", "sensor"])
+    assert MissionSpec.from_config(keys) == MissionSpec.from_config(cfg) == MissionSpec.from_config(
+        keys | {"planner": {"reads_values": False}})
+    assert not MissionSpec.from_config(cfg).reads_values
+    threshold = thresholds("10")["reward"]
+    a = run_mission(FIELD10, SIM_HYPER, MissionSpec(), "action", Q, 3, threshold=threshold, keep_state=True)
+    b = run_mission(FIELD10, SIM_HYPER, MissionSpec(reads_values=False), "action", Q, 3, threshold=threshold)
+    assert a.summary == b.summary and a.steps == b.steps
+    assert {type(r.model) for r in a.robots} == {LatticeGP}
+
+
+@pytest.mark.parametrize("method", ["always", "never", "action"])
+def test_planner_reads_values_changes_where_robots_go_not_the_final_estimate(method):
+    threshold = threshold_for(method, thresholds("10"))
+    today = run_mission(FIELD10, SIM_HYPER, MissionSpec(), method, Q, 4, threshold=threshold)
+    reads = run_mission(FIELD10, SIM_HYPER, MissionSpec(reads_values=True), method, Q, 4, threshold=threshold,
+                        keep_state=True)
+    assert {type(r.model) for r in reads.robots} == {SampleMeanGP}
+    assert {type(m.model) for r in reads.robots for m in r.mates.values()} == {SampleMeanGP}
+    assert reads.summary["paths"] != today.summary["paths"]
+    # eq. 5 stays the constant-prior-mean GP of every first-hand measurement
+    pooled = pooled_mean(Lattice(FIELD10.x_m, FIELD10.y_m, SIM_HYPER), reads.firsthand)
+    assert quantile_errors(pooled, FIELD10, Q)[2] == reads.summary["rmse"]
+
+
+def test_planner_reads_values_needs_the_lattice_gp():
+    with pytest.raises(ValueError, match="reads_values needs gp_class LatticeGP"):
+        run_reference_mission(FIELD8, SIM_HYPER, MissionSpec(reads_values=True), "always", Q, 1)
