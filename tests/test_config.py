@@ -30,7 +30,7 @@ def test_defaults_equal_shipped_config_yaml():
 def test_defaults_are_complete_and_paper_values():
     cfg = validate({})
     assert set(cfg) == {
-        "field", "scene", "sensor", "gp", "mission", "network", "thresholds", "experiment", "output", "compute",
+        "field", "scene", "sensor", "gp", "mission", "planner", "network", "thresholds", "experiment", "output", "compute",
         "statistics", "frontier", "study",
     }
     assert cfg["statistics"] == {"n_resamples": 2000, "seed": 0,
@@ -141,6 +141,16 @@ def test_bad_enum_source():
 
 def test_bad_quantile_set_name():
     assert "experiment.quantile_sets" in _error({"experiment": {"quantile_sets": {"Bad-Name": [0.5]}}})
+
+
+def test_planner_reads_values_is_a_boolean_named_on_error():
+    assert validate({})["planner"] == {"reads_values": False}
+    assert validate({"planner": {"reads_values": True}})["planner"]["reads_values"] is True
+    assert validate({"planner": {"reads_values": "true"}})["planner"]["reads_values"] is True  # --config string
+    msg = _error({"planner": {"reads_values": "sometimes"}})
+    assert "planner.reads_values" in msg and "boolean" in msg
+    msg = _error({"planner": {"reads_value": True}})
+    assert "planner.reads_value" in msg and "reads_values" in msg
 
 
 @pytest.mark.parametrize("key, value", [("runs", "own"), ("statistic", "per_teammate"), ("per_quantile_set", True)])

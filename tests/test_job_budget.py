@@ -70,21 +70,23 @@ def test_study_and_frontier_plan_at_most_the_budget_of_cluster_jobs(tmp_path, po
 
 def test_without_a_budget_every_root_keeps_cells_per_batch(tmp_path):
     # Batches of at most 100 simulated cells: the default replication's 105 in 2, each of
-    # the 18 study points' 630 (30 seeds) in 7, each of the 24 match candidates' 20 or 30
-    # in 1, and each of the 33 frontier roots' 330 in 4.
-    assert simulate_rules(snakemake(workdir(tmp_path), "--list-rules")) == 2 + 18 * 7 + 24 + 33 * 4
+    # 18 study points' 630 (30 seeds) in 7 and each of the 2 whose planning reads values
+    # (no quantile set shared) 990 in 10, each of the 24 match candidates' 20 or 30 in 1,
+    # and each of the 33 frontier roots' 330 in 4.
+    assert simulate_rules(snakemake(workdir(tmp_path), "--list-rules")) == 2 + 18 * 7 + 2 * 10 + 24 + 33 * 4
 
 
 @pytest.mark.slow
 def test_under_the_budget_every_root_but_the_default_has_larger_batches(tmp_path):
     # The default replication keeps its 2; every other root's batches hold up to 165
-    # simulated cells (the smallest common size that fits): 4, 1 and 2 of them.
+    # simulated cells (the smallest common size that fits): 4 (6 for the 990 of a point
+    # whose planning reads values), 1 and 2 of them.
     result = snakemake(workdir(tmp_path), "--list-rules", "--config", *profile_config())
-    assert simulate_rules(result) == 2 + 18 * 4 + 24 + 33 * 2
+    assert simulate_rules(result) == 2 + 18 * 4 + 2 * 6 + 24 + 33 * 2
 
 
 @pytest.mark.parametrize("budget, message", [
-    ("250", "250 jobs cannot hold the study and the frontier, which need at least 287"),
+    ("250", "250 jobs cannot hold the study and the frontier, which need at least 301"),
     ("0", "0 is less than the minimum of 1"),
     ("many", "'many' is not of type 'integer', 'null'"),
 ])

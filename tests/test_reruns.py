@@ -75,6 +75,7 @@ CHANGES = {
     "mission.spread_alpha": (0.3, MISSION),
     "mission.objective_c": (2.0e-6, MISSION),
     "mission.tie_rtol": (1.0e-8, MISSION),
+    "planner.reads_values": (True, MISSION),
     "network.eta": (0.5, MISSION),
     "network.radius_m": (12.0, MISSION),
     "network.distance_unit": ("cells", MISSION),

@@ -11,6 +11,7 @@ from msgutil.config import (
     match_candidates,
     match_grid,
     match_team_candidates,
+    model_reading,
     study_points,
     subset,
     validate,
@@ -50,6 +51,19 @@ def test_a_point_keeps_its_own_seeds_and_a_null_point_is_removed():
     points = study_points(cfg)
     assert list(points) == ["few"]
     assert points["few"]["experiment"]["seeds"] == [3, 4]
+
+
+def test_the_model_reading_label_says_where_planning_reads_values():
+    reads = {"planner": {"reads_values": True}}
+    l40 = {"gp": {"fixed": {"length_scale_m": 40}}}
+    points = study_points(base(points={"fit": {}, "l40": l40, "reads": reads, "reads_l40": reads | l40}))
+    labels = {name: model_reading(name, cfg) for name, cfg in points.items()}
+    assert labels["reads"] == labels["fit"] + ", planning reads values"
+    assert labels["reads_l40"] == labels["l40"] + ", planning reads values"
+    assert len(set(labels.values())) == 4  # four columns of the readings table
+    committed = study_points(validate({}))
+    assert [p for p, cfg in committed.items() if cfg["planner"]["reads_values"]] == ["reads_values", "reads_values_l40"]
+    assert committed["reads_values_l40"]["gp"]["fixed"] == committed["gp_l40"]["gp"]["fixed"]
 
 
 def test_a_bad_point_value_names_the_point_and_the_key():
