@@ -8,7 +8,8 @@ two small matrix products instead of a (|X#|, n) kernel. Models are immutable: `
 whose Cholesky factor grows by one block, so "this model plus a hypothetical
 message" never touches the original. The pooled model of eq. 5, built once
 from all data, is solved by conjugate gradients on the same factorised product
-instead of a Cholesky factor.
+instead of a Cholesky factor. ``SampleMeanGP`` (planner.reads_values) takes the sample
+mean of its own observations as its prior mean instead of the constant hyper.mean.
 """
 
 from __future__ import annotations
