@@ -74,18 +74,22 @@ def cell_paths(root, suffix):
 
 def batch_config(root, batch):
     """The config keys a batch of cells reads: the mission, its cells' quantile sets and
-    users' methods (with their sources' hashes, ``with_sources``)."""
+    users' methods (with their sources' hashes, ``with_sources``), and the planner section
+    where planning reads values (``with_planner``)."""
     cfg = ROOTS[root]
     sets = sorted({cell.quantile_set for cell in batch})
     custom = sorted(
         {c.method for c in batch} & set(cfg["experiment"]["custom_methods"])
     )
     return with_sources(
-        subset(
+        with_planner(
+            subset(
+                cfg,
+                RULE_KEYS["simulate"]
+                + [f"experiment.quantile_sets.{q}" for q in sets]
+                + [f"experiment.custom_methods.{m}" for m in custom],
+            ),
             cfg,
-            RULE_KEYS["simulate"]
-            + [f"experiment.quantile_sets.{q}" for q in sets]
-            + [f"experiment.custom_methods.{m}" for m in custom],
         )
     )
 
@@ -93,21 +97,16 @@ def batch_config(root, batch):
 def budget_other_jobs():
     """The jobs of the targets study and frontier, together, that run as cluster jobs
     besides the cell batches (the local rules, workflow/Snakefile, run where Snakemake
-    runs): for each study point and match candidate its field, fit_gp, calibrate and, on
-    a synthetic scene, scene; for each study point its point_statistics and
-    replication_report; for each frontier point its frontier_table and frontier_figure;
-    study_summary, environments_report, and match_environment and match_team where they
-    have candidates. A frontier root's own rules (frontier_thresholds, collect) are local.
+    runs): for each study point and match candidate its fit_gp and calibrate; for each
+    study point its point_statistics; for each frontier point its frontier_table;
+    study_summary, and match_team where it has candidates.
     """
     own = [root for root in ROOTS if root != RESULTS and root not in FRONTIERS]
-    scenes = sum(ROOTS[root]["field"]["raster"] is None for root in own)
     return (
-        3 * len(own)
-        + scenes
-        + 2 * len(STUDY_ROOTS)
-        + 2 * len(FRONTIER_POINTS)
-        + 2
-        + bool(CANDIDATE_ROOTS)
+        2 * len(own)
+        + len(STUDY_ROOTS)
+        + len(FRONTIER_POINTS)
+        + 1
         + bool(TEAM_CANDIDATE_ROOTS)
     )
 
