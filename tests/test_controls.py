@@ -284,3 +284,22 @@ def test_the_frontiers_distance_settings_are_reserved_names():
     for name in ("distance_q42", "distance_a50"):
         with pytest.raises(ConfigError, match=rf"experiment\.custom_methods\.{name}: the name is taken"):
             validate({"experiment": {"custom_methods": {name: "math:sqrt"}}})
+
+
+def test_the_verdict_tables_say_better_equivalent_or_undecided_with_the_seeds():
+    from msgutil.reports.environments import frontier_verdicts  # noqa: PLC0415
+
+    endpoints = pd.DataFrame({"method": ["always", "never"], "percentile": np.nan, "attempted_mean": [40.0, 0.0]})
+    table = pd.concat([endpoints, curve("reward", [10.0, 30.0], [20.0, 0.0], 1.0),
+                       curve("action", [10.0, 30.0], [15.0, 15.0], 0.2),     # gap [-1.2, 1.2] at load 20
+                       curve("ego_reward", [10.0, 30.0], [15.0, 15.0], 5.0),  # gap [-6, 6]
+                       curve("distance", [20.0, 40.0], [15.0, 0.0], 1.0)])
+    found = controls.comparisons(table, margin=1.84, n_seeds=30)
+    lines = frontier_verdicts({"Here": {"point": "here", "frontier": table, "comparisons": found}}, "distance")
+    assert lines[0] == "| Point | Utility | Median RMSE change |"
+    rows = {line.split(" | ")[1]: line.split(" | ")[2].rstrip(" |") for line in lines[2:]}
+    assert rows["Reward"] == "better"  # 10 +- 1 against 15 +- 1 at load 20
+    assert rows["Action"] == "equivalent (±1.84 pp)"
+    # gap 0 +- 6 shrinks within +-1.84 at more than 30 (6 / 1.84)^2 = 318.98 seeds
+    assert rows["Ego-reward"] == f"undecided ({math.floor(30 * (6 / 1.84) ** 2) + 1} seeds)"
+

@@ -11,6 +11,13 @@ from msgutil.stats import controls, frontier as fr, margins
 from msgutil.stats.analysis import DISPLAY_NAMES, format_number
 from msgutil.reports.replication import table_ci_section
 
+READING_LABELS = {  # the short column headings of the verdict and common-load tables
+    "rmse_change_pct": "Median RMSE change",
+    "rmse_mean_change_pct": "Mean RMSE change",
+    "field_rmse_change_pct": "Median field-RMSE change (added)",
+    "field_rmse_mean_change_pct": "Mean field-RMSE change (added)",
+}
+
 
 def _claims_table(rows: pd.DataFrame, interval: str = "95% CI") -> list[str]:
     """One point's claims as a Markdown table: paper value, estimate [interval], verdict, what it
@@ -60,9 +67,13 @@ def _floors(table: pd.DataFrame) -> list[str]:
         curve = table[(table["method"] == method) & table["percentile"].notna()]
         low = curve.loc[curve["attempted_mean"].idxmin()]
         infinite = low["attempted_infinite_mean"]
-        why = ("" if math.isnan(infinite) else
-               f"; {infinite:.1f} of them are messages of infinite utility, which the paper's rule always "
-               f"sends ({FLOOR_REASONS.get(method, 'the method returned inf')})")
+        if math.isnan(infinite):
+            why = ""
+        elif infinite == 0:
+            why = "; none of them has infinite utility, so a higher threshold would go lower still"
+        else:
+            why = (f"; {infinite:.1f} of them are messages of infinite utility, which the paper's rule always "
+                   f"sends ({FLOOR_REASONS.get(method, 'the method returned inf')})")
         lines.append(f"- {DISPLAY_NAMES.get(method, method)}: lowest load {low['attempted_mean']:.1f} attempted "
                      f"transmissions, at percentile {low['percentile']:g} (T = {low['threshold']:.3g}){why}.")
     return lines
@@ -71,7 +82,6 @@ def _floors(table: pd.DataFrame) -> list[str]:
 FLOOR_REASONS = {
     "action": "the teammate holds no data, or its greedy next move changes with the message, eq. 8",
     "reward": "the teammate holds no data",
-    "ego_reward": "none: its utility is always finite",
 }
 
 
@@ -92,7 +102,7 @@ def _common_loads_table(found: pd.DataFrame) -> list[str]:
     """Per (utility, control) pair: its common loads and the statement under each RMSE reading."""
     errors = list(dict.fromkeys(found["error"]))
     lines = ["| Utility | Control | Common loads | Load range | " + " | ".join(
-        controls.READINGS[e].removesuffix(" vs Always") for e in errors) + " |",
+        READING_LABELS.get(e, e) for e in errors) + " |",
         "|:---|:---|---:|:---|" + ":---|" * len(errors)]
     for (method, control), rows in found.groupby(["method", "control"], sort=False):
         by_error = rows.set_index("error")
@@ -187,8 +197,14 @@ def _verdict_word(row) -> str:
     """A comparison's statement as the verdict tables say it, with the seeds an undecided one needs."""
     if row.statement == controls.EQUIVALENT:
         return f"equivalent (±{row.margin:g} pp)"
-    word = VERDICT_WORDS[row.statement]
-    return word if math.isnan(row.seeds_needed) else f"{word}, {margins.reach_text(row.seeds_needed)} seeds"
+    word, seeds = VERDICT_WORDS[row.statement], row.seeds_needed
+    if math.isnan(seeds):
+        return word
+    if math.isinf(seeds):
+        return f"{word}, no number of seeds decides it"
+    reach = ", out of reach" if seeds > margins.SEEDS_OUT_OF_REACH else ""
+    return f"{word} ({seeds:,.0f} seeds{reach})"
+
 
 
 def frontier_verdicts(environments: dict, control: str) -> list[str]:
@@ -196,8 +212,8 @@ def frontier_verdicts(environments: dict, control: str) -> list[str]:
     utility against ``control`` at equal load under every RMSE reading."""
     found = [(env["point"], env["comparisons"]) for env in environments.values() if env["frontier"] is not None]
     errors = list(dict.fromkeys(e for _, f in found for e in f["error"]))
-    lines = ["| Point | Utility | " + " | ".join(controls.READINGS[e].removesuffix(" vs Always") for e in errors)
-             + " |", "|:---|:---|" + ":---|" * len(errors)]
+    lines = ["| Point | Utility | " + " | ".join(READING_LABELS.get(e, e) for e in errors) + " |",
+             "|:---|:---|" + ":---|" * len(errors)]
     for point, comparisons in found:
         rows = comparisons[comparisons["control"] == control]
         for method, by_method in rows.groupby("method", sort=False):
