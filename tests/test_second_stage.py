@@ -1,6 +1,7 @@
 """The second stage of seeds: the width-only rule, the plan per point, and its config."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -9,6 +10,8 @@ import yaml
 
 from msgutil.config import ConfigError, study_points, validate
 from msgutil.stats import second_stage
+
+CONFIG = Path(__file__).resolve().parent.parent / "config"
 
 
 def claims(widths, margin=1.0, estimates=None, verdicts=None):
@@ -123,3 +126,36 @@ def test_the_reports_say_the_rule_the_seeds_and_what_changed():
     assert rough_edges(text) == []
     unchanged = "\n".join(second_stage_lines(plan, [], "claim"))
     assert "No verdict changed between the stages." in unchanged
+
+
+def test_the_committed_plan_follows_from_its_own_widths_by_the_rule():
+    plan = yaml.safe_load((CONFIG / "second_stage.yaml").read_text())
+    n1, cap = plan["first_stage_seeds"], plan["cap"]
+    for e in plan["estimands"]:
+        assert e["seeds"] == second_stage.seeds_for_width(e["width"], e["margin"], n1)
+        assert e["within_cap"] == (e["seeds"] <= cap)
+    for kind, seeds in (("claim", plan["points"]), ("frontier", plan["frontier"])):
+        for point, n in seeds.items():
+            asked = [e["seeds"] for e in plan["estimands"] if e["point"] == point and e["kind"] == kind
+                     and e["within_cap"]]
+            assert n >= max([n1, *asked]) and (kind == "claim" or n == max([n1, *asked]))
+
+
+def test_plan_seeds_reads_the_first_stage_and_refuses_a_second(tmp_path, monkeypatch):
+    from msgutil import cli  # noqa: PLC0415
+
+    committed = yaml.safe_load((CONFIG / "config.yaml").read_text())["study"]["points"]  # removed key by key: null
+    cfg = tmp_path / "cfg.yaml"
+    cfg.write_text(yaml.safe_dump({"study": {"dir": str(tmp_path / "study"),
+                                             "points": dict.fromkeys(committed) | {"a": {}},
+                                             "match": None, "match_team": None},
+                                   "frontier": {"points": []}}))
+    (tmp_path / "study" / "a" / "stats").mkdir(parents=True)
+    frame = claims([0.5, 2.0]).assign(n_seeds=30)
+    frame.to_csv(tmp_path / "study" / "a" / "stats" / "claims.csv", index=False)
+    out = tmp_path / "plan.yaml"
+    assert cli.main(["plan-seeds", "--config", str(CONFIG / "config.yaml"), "--config", str(cfg), "--out", str(out)]) == 0
+    assert yaml.safe_load(out.read_text())["points"] == {"a": 121}
+    frame.assign(n_seeds=121).to_csv(tmp_path / "study" / "a" / "stats" / "claims.csv", index=False)
+    with pytest.raises(SystemExit, match="not from study.seeds = 30 first-stage seeds"):
+        cli.main(["plan-seeds", "--config", str(CONFIG / "config.yaml"), "--config", str(cfg), "--out", str(out)])

@@ -98,7 +98,10 @@ def plan_seeds(args) -> int:
         raise SystemExit(f"error: claims not from study.seeds = {study['seeds']} first-stage seeds: {wrong}")
     comparisons = {name: frame(name, "frontier_comparisons.csv") for name in config["frontier"]["points"]}
     plan = second_stage.plan(claims, comparisons, study["seeds"], study["second_stage"]["cap"])
-    Path(args.out).write_text(yaml.safe_dump(plan, sort_keys=False, allow_unicode=True))
+    header = (f"# The second stage of seeds, written by `msgutil plan-seeds` from the first stage's CI widths\n"
+              f"# under {study['dir']} (docs/interpretations.md, \"Second stage of seeds\"); it runs where\n"
+              f"# study.second_stage.plan names this file.\n")
+    Path(args.out).write_text(header + yaml.safe_dump(plan, sort_keys=False, allow_unicode=True))
     print(f"wrote {args.out}: seeds per point {plan['points']}")
     return 0
 

@@ -27,12 +27,12 @@ RULE = "fewest seeds at which the 95% CI (or the widest gap) would be narrower t
 def seeds_for_width(width: float, margin: float, n_seeds: int) -> float:
     """The fewest seeds n at which a CI of ``width`` at ``n_seeds`` seeds, shrunk as 1/√n,
     would be narrower than ``margin``: n_seeds for a width already below it; NaN for an
-    undefined width or margin."""
+    undefined width or margin. A whole number of seeds is an int (as the plan's YAML holds it)."""
     if not (math.isfinite(width) and math.isfinite(margin) and margin > 0):
         return math.nan
     if width < margin:
-        return float(n_seeds)
-    return margins.seeds_for_scale(n_seeds, margin / width)
+        return n_seeds
+    return int(margins.seeds_for_scale(n_seeds, margin / width))
 
 
 def claim_estimands(point: str, claims: pd.DataFrame, n_seeds: int) -> list[dict]:
