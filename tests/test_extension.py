@@ -73,7 +73,7 @@ def test_the_outside_method_gets_a_frontier_curve_and_a_claim(extended):
     point = extended / STUDY_OUT / "default"
     table = pd.read_csv(point / "tables/frontier.csv")
     assert sorted(table.loc[table["method"] == "closeness", "percentile"]) == [0, 50]
-    assert sorted(table.loc[table["method"] == "random", "threshold"]) == [0.0, 0.5]
+    assert sorted(table.loc[table["method"] == "random", "threshold"]) == [0.0, 0.5, 0.75]  # 0.75: controls root
     claims = pd.read_csv(point / "stats/frontier_claims.csv")
     assert "beats_distance_equal_load_closeness" in set(claims["claim"])
     text = (extended / SMALL_OUT / "environments.md").read_text()
@@ -121,10 +121,13 @@ def test_an_edit_of_the_users_module_reruns_what_calls_it_and_nothing_else(exten
         assert "Nothing to be done" in snakemake(extended, "all", "frontier", "-n", "--cores", "2", *CONFIGS).stdout
     planned = planned_jobs(edited)
     # closeness runs in the replication, the study points default and team_matched, and the
-    # frontier roots of percentiles 0 and 50 (p100 holds the random control alone)
-    users = {"replication", "default", "team_matched", "default_frontier_p0", "default_frontier_p50"}
+    # frontier roots of percentiles 0 and 50 (p100 holds the random control alone); the
+    # controls root reruns downstream of calibrate, whose utilities set its distance thresholds
+    users = {"replication", "default", "team_matched", "default_frontier_p0", "default_frontier_p50",
+             "default_frontier_controls"}
     assert {re.sub(r"^simulate_(.*)_\d+$", r"\1", rule) for rule in planned if rule.startswith("simulate_")} == users
-    assert planned["calibrate"] == 3 and planned["collect"] == 5 and planned["frontier_thresholds"] == 2
+    assert planned["calibrate"] == 3 and planned["collect"] == 6 and planned["frontier_thresholds"] == 2
+    assert planned["frontier_control_thresholds"] == 1
     for rule in ("point_statistics", "table", "stats", "figures", "replication_report", "frontier_table",
                  "frontier_figure", "environments_report"):
         assert planned[rule] >= 1, rule  # downstream

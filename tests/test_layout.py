@@ -22,10 +22,10 @@ PACKAGE = ROOT / "src" / "msgutil"
 MAX_LINES = 450
 
 # The layers, lowest first: a module may import its own layer and every layer below it.
-# "base" is the top-level config, files, jobs, numerics and scheduler_hooks; "top" is cli and the package __init__.
+# "base" is the top-level config, files, jobs, method_names, numerics and scheduler_hooks; "top" is cli and the package __init__.
 LAYERS = ["base", "data", "sim", "experiment", "stats", "reports", "stages", "bench", "top"]
 ALLOWED = {layer: set(LAYERS[: i + 1]) for i, layer in enumerate(LAYERS)}
-BASE_MODULES = {"config", "files", "jobs", "numerics", "scheduler_hooks"}
+BASE_MODULES = {"config", "files", "jobs", "method_names", "numerics", "scheduler_hooks"}
 
 
 def layer_of(module: str) -> str:

@@ -19,6 +19,8 @@ from pathlib import Path
 import jsonschema
 import yaml
 
+from msgutil.method_names import RESERVED_PREFIXES, distance_atom_name, distance_percentile_name
+
 SCHEMA_RESOURCE = "schemas/config.schema.yaml"
 DEFAULT_CONFIG = "config/config.yaml"
 # Pipeline outputs that other tools (msgutil simulate, msgutil bench) read, relative to output.dir.
@@ -208,9 +210,9 @@ def _check_custom_methods(exp: dict) -> None:
     """Every experiment.custom_methods entry: a free name that imports to a callable."""
     for name, spec in exp["custom_methods"].items():
         key = f"config key experiment.custom_methods.{name}"
-        if name in BUILTIN_METHODS or name.startswith(("random_p", "distance_q", "distance_a")):
-            raise ConfigError(f"{key}: the name is taken by a built-in method ({', '.join(BUILTIN_METHODS)}, "
-                              "random_p<..>, distance_q<..>, distance_a<..>)")
+        if name in BUILTIN_METHODS or name.startswith(RESERVED_PREFIXES):
+            taken = ", ".join([*BUILTIN_METHODS, *(f"{prefix}<..>" for prefix in RESERVED_PREFIXES)])
+            raise ConfigError(f"{key}: the name is taken by a built-in method ({taken})")
         fresh, start = spec.partition(":")[0] not in sys.modules, time.perf_counter()
         try:
             obj = import_object(spec)
@@ -313,31 +315,24 @@ def study_points(config: dict) -> dict:
 
 
 def second_stage_seeds(config: dict, names: list[str]) -> dict:
-    """{point: evaluation seeds}: study.seeds, or with study.second_stage.plan each point's
-    seeds in that plan (``msgutil.stats.second_stage``). Raises ConfigError naming the key
-    when the plan is unreadable, was made from another number of first-stage seeds, gives
-    more than study.second_stage.cap, or names no such point."""
-    study = config["study"]
-    stage = study["second_stage"]
-    if stage["plan"] is None:
+    """{point: evaluation seeds}: study.seeds, or each point's in study.second_stage.plan
+    (``msgutil.stats.second_stage``); a bad plan raises ConfigError naming the key."""
+    study, path = config["study"], config["study"]["second_stage"]["plan"]
+    if path is None:
         return dict.fromkeys(names, study["seeds"])
-    key = "config key study.second_stage.plan"
     try:
-        plan = yaml.safe_load(Path(stage["plan"]).read_text())
+        plan = yaml.safe_load(Path(path).read_text())
         planned, first = dict(plan["points"]), int(plan["first_stage_seeds"])
     except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as err:
-        raise ConfigError(f"{key}: {stage['plan']} is not a readable plan ({err})") from None
-    if first != study["seeds"]:
-        raise ConfigError(f"{key}: {stage['plan']} was made from {first} first-stage seeds, study.seeds is "
-                          f"{study['seeds']}")
-    unknown = sorted(set(planned) - set(names))
-    if unknown:
-        raise ConfigError(f"{key}: {stage['plan']} names points that are not study points: {unknown}")
-    beyond = {p: n for p, n in planned.items() if not study["seeds"] <= n <= stage["cap"]}
-    if beyond:
-        raise ConfigError(f"{key}: {stage['plan']} gives seeds outside [study.seeds, study.second_stage.cap] = "
-                          f"[{study['seeds']}, {stage['cap']}]: {beyond}")
-    return {name: int(planned.get(name, study["seeds"])) for name in names}
+        raise ConfigError(f"config key study.second_stage.plan: {path} is not a readable plan ({err})") from None
+    low, high = study["seeds"], study["second_stage"]["cap"]
+    unknown, beyond = sorted(set(planned) - set(names)), {p: n for p, n in planned.items() if not low <= n <= high}
+    for bad, why in ((first != low, f"was made from {first} first-stage seeds, study.seeds is {low}"),
+                     (unknown, f"names points that are not study points: {unknown}"),
+                     (beyond, f"gives seeds outside [study.seeds, study.second_stage.cap] = [{low}, {high}]: {beyond}")):
+        if bad:
+            raise ConfigError(f"config key study.second_stage.plan: {path} {why}")
+    return {name: int(planned.get(name, low)) for name in names}
 
 
 def frontier_roots(config: dict, points: dict) -> dict:
@@ -345,13 +340,9 @@ def frontier_roots(config: dict, points: dict) -> dict:
     frontier.points: a root per percentile, whose configuration is the point's with the
     threshold percentile set, the frontier's methods, the point's distance control and
     custom methods, and no handshake. The random control's probability p runs in the root
-    of percentile 100 (1 - p) (frontier.random_probabilities); a percentile that only a
-    probability gives has a root with the random control alone. With the point's controls,
-    root ``controls`` (percentile None) holds frontier.dense_controls: distance-only at
-    more percentiles (distance_q<pct>) and at its atom (distance_a<100 s>), and more random
-    probabilities (``msgutil.sim.controls``)."""
-    from msgutil.sim.controls import distance_atom_name, distance_percentile_name  # noqa: PLC0415 - it imports this module
-
+    of percentile 100 (1 - p); a percentile that only a probability gives has a root with
+    the random control alone. Root ``controls`` (percentile None) holds the point's
+    controls at frontier.dense_controls (``msgutil.method_names``)."""
     frontier = config["frontier"]
     unknown = sorted(set(frontier["points"]) - set(points))
     if unknown:
@@ -361,34 +352,27 @@ def frontier_roots(config: dict, points: dict) -> dict:
     dense = frontier["dense_controls"]
     out = {}
     for name in frontier["points"]:
-        point = points[name]
-        root = point["output"]["dir"]
+        point, root = points[name], points[name]["output"]["dir"]
         controls = point["experiment"]["controls"]
         for key in sorted(set(swept) | set(by_probability)):
-            pct = swept.get(key, key)
-            thresholds = key in swept
+            pct, thresholds = swept.get(key, key), key in swept
             random = key in by_probability and "random" in controls
-            out[f"{root}/frontier/p{pct:g}"] = (root, pct, _frontier_config(point, pct, {
+            out[f"{root}/frontier/p{pct:g}"] = (root, pct, _frontier_config(point, pct, f"{root}/frontier/p{pct:g}", {
                 "methods": list(frontier["methods"]) if thresholds else [],
                 "controls": [c for c in controls if (c == "distance" and thresholds) or (c == "random" and random)],
                 "random_probabilities": [by_probability[key]] if random else [],
-                "custom_methods": point["experiment"]["custom_methods"] if thresholds else {},
-            }, f"{root}/frontier/p{pct:g}"))
+                "custom_methods": point["experiment"]["custom_methods"] if thresholds else {}}))
         distance = [distance_percentile_name(p) for p in dense["distance_percentiles"]]
-        distance += [distance_atom_name(s) for s in dense["send_at_atom"]]
-        settings = {
-            "methods": distance if "distance" in controls else [],
-            "controls": ["random"] if "random" in controls and dense["random_probabilities"] else [],
-            "random_probabilities": list(dense["random_probabilities"]) if "random" in controls else [],
-            "custom_methods": {},
-        }
-        if settings["methods"] or settings["controls"]:
-            out[f"{root}/frontier/controls"] = (root, None, _frontier_config(point, None, settings,
-                                                                             f"{root}/frontier/controls"))
+        distance = distance + [distance_atom_name(s) for s in dense["send_at_atom"]] if "distance" in controls else []
+        random = list(dense["random_probabilities"]) if "random" in controls else []
+        if distance or random:
+            out[f"{root}/frontier/controls"] = (root, None, _frontier_config(point, None, f"{root}/frontier/controls", {
+                "methods": distance, "controls": ["random"] if random else [], "random_probabilities": random,
+                "custom_methods": {}}))
     return out
 
 
-def _frontier_config(point: dict, percentile: float | None, experiment: dict, out_dir: str) -> dict:
+def _frontier_config(point: dict, percentile: float | None, out_dir: str, experiment: dict) -> dict:
     """A frontier root's configuration: the point's, with ``experiment``'s keys, no handshake,
     the threshold percentile (None: the point's) and output.dir ``out_dir``."""
     cfg = copy.deepcopy(point)

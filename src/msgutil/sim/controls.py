@@ -49,11 +49,9 @@ import math
 import numbers
 
 from msgutil.config import import_object
+from msgutil.method_names import DISTANCE_ATOM_PREFIX, DISTANCE_PERCENTILE_PREFIX, RANDOM_PREFIX
 from msgutil.sim.streams import stream
 
-RANDOM_PREFIX = "random_p"
-DISTANCE_PERCENTILE_PREFIX = "distance_q"
-DISTANCE_ATOM_PREFIX = "distance_a"
 
 
 def distance(ctx, msg, own_before, mate) -> float:
@@ -86,16 +84,6 @@ def random_name(p: float) -> str:
 def random_probability(name: str) -> float | None:
     """p of a ``random_p<100 p>`` name, else None."""
     return _suffix_number(name, RANDOM_PREFIX, 100)
-
-
-def distance_percentile_name(pct: float) -> str:
-    """The method name of distance-only thresholded at percentile pct: distance_q42.5 for 42.5."""
-    return f"{DISTANCE_PERCENTILE_PREFIX}{round(float(pct), 6):g}"
-
-
-def distance_atom_name(s: float) -> str:
-    """The method name of distance-only at its atom, sending there with probability s: distance_a40 for 0.4."""
-    return f"{DISTANCE_ATOM_PREFIX}{round(100 * float(s), 6):g}"
 
 
 def distance_percentile(name: str) -> float | None:
