@@ -30,6 +30,8 @@ study:
     gp_l10: null
     gp_l40: null
     gp_zero_mean: null
+    reads_values: null
+    reads_values_l40: null
 frontier:
   percentiles: [0, 50, 95]
   random_probabilities: [1.0, 0.5, 0.05]   # the random control in the same three roots
