@@ -117,7 +117,7 @@ CHANGES = {
     "frontier.dense_controls.random_probabilities": ([0.25], set()),
     "study.dir": ("results/small/other_study", set()),
     "study.seeds": (3, set()),
-    "study.second_stage.plan": ("config/second_stage.yaml", set()),
+    "study.second_stage.plan": ("small_plan.yaml", set()),  # written by dry_runs: one more seed at default
     "study.second_stage.cap": (151, set()),
     "study.points": ({"extra": {"mission": {"budget": 3}}}, set()),
     "study.match.target_successful": (40.0, set()),
@@ -181,6 +181,7 @@ def dry_runs(tmp_path_factory):
     """{key: rules planned after changing it} on one finished small run (two dry runs at a time)."""
     cwd = workdir(tmp_path_factory.mktemp("reruns"))
     snakemake(cwd, "--cores", "2", "--quiet", "all", *SMALL)
+    (cwd / "small_plan.yaml").write_text(yaml.safe_dump({"first_stage_seeds": 30, "points": {"default": 31}}))
 
     def plan(key):
         value, _ = CHANGES[key]
