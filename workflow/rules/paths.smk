@@ -9,6 +9,7 @@ from msgutil.experiment.cells import (
     batches,
     budget_batch_sizes,
     cells,
+    control_methods,
     shared_groups,
 )
 
@@ -40,7 +41,8 @@ def frontier_of(point):
 
 def frontier_settings(root):
     """The dense control settings (method names) of a frontier controls root."""
-    return list(dict.fromkeys(cell.method for cell in cells(ROOTS[root])))
+    cfg = ROOTS[root]
+    return cfg["experiment"]["methods"] + control_methods(cfg)
 
 
 def raster_of(wildcards):

@@ -60,6 +60,12 @@ def _frontier_table(table: pd.DataFrame) -> list[str]:
 MIN_COMMON_LOADS = 5  # common loads below the all-send end a pair should have (its comparison rests on them)
 
 
+FLOOR_REASONS = {  # why a utility returns inf (the messages its floor is made of)
+    "action": "the teammate holds no data, or its greedy next move changes with the message, eq. 8",
+    "reward": "the teammate holds no data",
+}
+
+
 def _floors(table: pd.DataFrame) -> list[str]:
     """One line per utility method: the lowest load its sweep reaches and why it goes no lower."""
     lines = []
@@ -77,12 +83,6 @@ def _floors(table: pd.DataFrame) -> list[str]:
         lines.append(f"- {DISPLAY_NAMES.get(method, method)}: lowest load {low['attempted_mean']:.1f} attempted "
                      f"transmissions, at percentile {low['percentile']:g} (T = {low['threshold']:.3g}){why}.")
     return lines
-
-
-FLOOR_REASONS = {
-    "action": "the teammate holds no data, or its greedy next move changes with the message, eq. 8",
-    "reward": "the teammate holds no data",
-}
 
 
 def _few_common_loads(found: pd.DataFrame) -> list[str]:
@@ -204,7 +204,6 @@ def _verdict_word(row) -> str:
         return f"{word}, no number of seeds decides it"
     reach = ", out of reach" if seeds > margins.SEEDS_OUT_OF_REACH else ""
     return f"{word} ({seeds:,.0f} seeds{reach})"
-
 
 
 def frontier_verdicts(environments: dict, control: str) -> list[str]:

@@ -53,7 +53,6 @@ from msgutil.method_names import DISTANCE_ATOM_PREFIX, DISTANCE_PERCENTILE_PREFI
 from msgutil.sim.streams import stream
 
 
-
 def distance(ctx, msg, own_before, mate) -> float:
     """Every teammate's utility is 1: U = mean p_est (eq. 12 with u^j = 1)."""
     return 1.0

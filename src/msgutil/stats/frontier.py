@@ -95,9 +95,9 @@ def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_r
     their own percentiles ``percentile_of[None][method]``, distance at its atom with its
     probability of sending there in ``send_at_atom``. With ``sweep_steps`` (each root's
     collected step log) a swept row's ``attempted_infinite_mean`` is ``infinite_load``.
-    Rows are sorted by method (paper order), then percentile. Every row is evaluated on the same seed resamples. Loads and
-    errors are at their committed resolution (``numerics.commit``); thresholds are the
-    snapped ones.
+    Rows are sorted by method (paper order), then percentile. Every row is evaluated on the
+    same seed resamples. Loads and errors are at their committed resolution
+    (``numerics.commit``); thresholds are the snapped ones.
     """
     base = no_handshake(point_cells)
     always = base[base["method"] == "always"]
@@ -108,12 +108,13 @@ def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_r
         swept = no_handshake(cells)
         for method in method_order(swept["method"]):
             own = swept[swept["method"] == method]
+            atom = send_at_atom(method)
             setting = {
                 "percentile": pct if pct is not None else (percentile_of or {})[pct][method],
                 "threshold": threshold_for(method, thresholds[pct]),
-                "send_at_atom": send_at_atom(method) if send_at_atom(method) is not None else np.nan,
+                "send_at_atom": np.nan if atom is None else atom,
                 "attempted_infinite_mean": (np.nan if sweep_steps is None
-                                            else infinite_load(sweep_steps[pct], method, len(no_handshake(own)))),
+                                            else infinite_load(sweep_steps[pct], method, len(own))),
             }
             rows.append(_row(family(method), own, always, boot) | setting)
     table = pd.DataFrame(rows)[COLUMNS]
