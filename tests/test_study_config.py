@@ -151,13 +151,14 @@ def test_a_given_batch_size_replaces_cells_per_batch():
     assert batches(validate({}), None) == batches(validate({}))
 
 
-# {root: (simulated cells, compute.cells_per_batch)}: 7 + 1 + 7 batches at their own sizes
-BUDGETED = {"a": (630, 100), "b": (20, 100), "c": (330, 50)}
+# {root: (simulated cells per stage of seeds, compute.cells_per_batch)}: 7 + 1 + 7 batches
+# at their own sizes
+BUDGETED = {"a": ([630], 100), "b": ([20], 100), "c": ([330], 50)}
 
 
 def test_a_budget_that_holds_every_root_at_its_own_size_keeps_them():
     assert budget_batch_sizes(BUDGETED, 20, 5) == {"a": 100, "b": 100, "c": 50}
-    assert budget_batch_sizes(BUDGETED | {"empty": (0, 100)}, 20, 5)["empty"] == 100
+    assert budget_batch_sizes(BUDGETED | {"empty": ([], 100)}, 20, 5)["empty"] == 100
 
 
 def test_a_tight_budget_gives_every_root_the_smallest_common_size_that_fits():
@@ -165,6 +166,24 @@ def test_a_tight_budget_gives_every_root_the_smallest_common_size_that_fits():
     assert budget_batch_sizes(BUDGETED, 12, 5) == {"a": 165, "b": 165, "c": 165}
     # one batch per root
     assert budget_batch_sizes(BUDGETED, 8, 5) == {"a": 630, "b": 630, "c": 630}
+
+
+def test_a_budget_counts_each_stage_of_seeds_apart():
+    # a's 630 cells in stages of 600 and 30 need 2 batches even at size 630: one per stage
+    staged = BUDGETED | {"a": ([600, 30], 100)}
+    assert budget_batch_sizes(staged, 9, 5) == {"a": 600, "b": 600, "c": 600}
+    with pytest.raises(ConfigError, match=r"which need at least 9"):
+        budget_batch_sizes(staged, 8, 5)
+
+
+def test_a_second_stage_of_seeds_leaves_the_first_stages_batches_as_they_were():
+    # study.seeds (30) first-stage seeds, then 10 of a second stage
+    first = validate({"compute": {"cells_per_batch": 7}, "experiment": {"seeds": list(range(30))}})
+    second = validate({"compute": {"cells_per_batch": 7}, "experiment": {"seeds": list(range(40))}})
+    before, after = batches(first), batches(second)
+    assert after[:len(before)] == before
+    assert all(c.seed >= 30 for part in after[len(before):] for c in part)
+    assert sorted(c.stem for part in after for c in part) == sorted(c.stem for c in cells(second))
 
 
 def test_a_budget_below_one_batch_per_root_names_the_key_and_the_least_budget():

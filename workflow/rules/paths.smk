@@ -10,7 +10,7 @@ from msgutil.experiment.cells import (
     budget_batch_sizes,
     cells,
     control_methods,
-    shared_groups,
+    stage_groups,
 )
 
 
@@ -122,7 +122,10 @@ def batch_sizes():
     if budget is None:
         return {}
     roots = {
-        root: (len(shared_groups(cfg)), cfg["compute"]["cells_per_batch"])
+        root: (
+            [len(stage) for stage in stage_groups(cfg)],
+            cfg["compute"]["cells_per_batch"],
+        )
         for root, cfg in ROOTS.items()
         if root != RESULTS
     }

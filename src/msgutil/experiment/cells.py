@@ -80,37 +80,53 @@ def shared_groups(config: dict) -> list[list[Cell]]:
     return sharing.groups(cells(config), config["experiment"]["custom_methods"], plan_reads_values=plan_reads_values)
 
 
+def stage_groups(config: dict) -> list[list[list[Cell]]]:
+    """``shared_groups(config)`` split by stage of seeds: the groups of the first stage's
+    seeds (below study.seeds), then those of a second stage's (docs/interpretations.md,
+    "Second stage of seeds"); a stage without cells is left out."""
+    first, groups = config["study"]["seeds"], shared_groups(config)
+    stages = [[g for g in groups if g[0].seed < first], [g for g in groups if g[0].seed >= first]]
+    return [stage for stage in stages if stage]
+
+
 def batches(config: dict, per_batch: int | None = None) -> list[list[Cell]]:
     """The cells of ``cells(config)`` in jobs of at most ``per_batch`` (default
     compute.cells_per_batch) simulated cells.
 
     The cells that share a trajectory (``shared_groups``) stay in one batch, where one of
-    them is simulated and the others derived; group i goes to batch i mod n (n the number
-    of batches), so every batch mixes methods and the batches cost about the same.
+    them is simulated and the others derived. Each stage of seeds (``stage_groups``) has
+    batches of its own, so a second stage leaves the first stage's batches, and so its
+    cells, as they were. Within a stage, group i goes to batch i mod n (n the stage's
+    number of batches), so every batch mixes methods and the batches cost about the same.
     """
-    shared = shared_groups(config)
-    n = -(-len(shared) // (per_batch or config["compute"]["cells_per_batch"]))
-    return [[cell for group in shared[b::n] for cell in group] for b in range(n)]
+    size = per_batch or config["compute"]["cells_per_batch"]
+    out = []
+    for stage in stage_groups(config):
+        n = -(-len(stage) // size)
+        out += [[cell for group in stage[b::n] for cell in group] for b in range(n)]
+    return out
 
 
-def budget_batch_sizes(roots: dict[str, tuple[int, int]], budget: int, other_jobs: int) -> dict[str, int]:
+def budget_batch_sizes(roots: dict[str, tuple[list[int], int]], budget: int, other_jobs: int) -> dict[str, int]:
     """{root: simulated cells per batch} under which the batches of ``roots`` ({root:
-    (simulated cells, compute.cells_per_batch)}) and ``other_jobs`` jobs number at most
-    ``budget`` (compute.job_budget): each root's own cells_per_batch where that fits, else
-    for every root the larger of its own and the smallest common size that fits.
+    (simulated cells of each stage of seeds, compute.cells_per_batch)}) and ``other_jobs``
+    jobs number at most ``budget`` (compute.job_budget): each root's own cells_per_batch
+    where that fits, else for every root the larger of its own and the smallest common
+    size that fits.
 
-    Raises ConfigError naming compute.job_budget when one batch per root does not fit.
+    Raises ConfigError naming compute.job_budget when one batch per stage of every root
+    does not fit.
     """
     def jobs(size: int) -> int:
-        return sum(-(-simulated // max(per_batch, size)) for simulated, per_batch in roots.values())
+        return sum(-(-simulated // max(per_batch, size)) for stages, per_batch in roots.values() for simulated in stages)
 
     slots = budget - other_jobs
-    low, high = 1, max((simulated for simulated, _ in roots.values()), default=1)
+    low, high = 1, max((simulated for stages, _ in roots.values() for simulated in stages), default=1)
     if jobs(high) > slots:
         raise ConfigError(
             f"config key compute.job_budget: {budget} jobs cannot hold the study and the frontier, which need "
-            f"at least {other_jobs + jobs(high)}: {other_jobs} besides their cells and one batch for each of "
-            f"their {jobs(high)} output roots with cells")
+            f"at least {other_jobs + jobs(high)}: {other_jobs} besides their cells and one batch for each stage "
+            f"of seeds of their output roots with cells ({jobs(high)})")
     while low < high:  # the smallest size that fits (jobs(size) never grows with size)
         mid = (low + high) // 2
         low, high = (low, mid) if jobs(mid) <= slots else (mid + 1, high)
