@@ -21,3 +21,6 @@ experiment:
   calibration_seeds: [100]
 compute:
   cells_per_batch: 20   # 78 cells (54 + 24 of the controls; 42 simulated, docs/architecture.md) in 3 jobs, so the tests see batching
+study:
+  second_stage:
+    plan: null          # config.yaml's plan gives points up to 126 seeds, which would meet calibration seed 100

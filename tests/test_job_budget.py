@@ -73,23 +73,31 @@ def test_without_a_budget_every_root_keeps_cells_per_batch(tmp_path):
     # the 18 study points' 630 (30 seeds) in 7 and each of the 2 whose planning reads values
     # (no quantile set shared) 990 in 10, each of the 24 match candidates' 20 or 30 in 1;
     # at each of the 4 frontier points, each of the 11 percentile roots up to 95 with 330
-    # in 4, those of 99 and 100 with 300 in 3, and the controls root's 1,410 in 15.
-    expected = 2 + 18 * 7 + 2 * 10 + 24 + 4 * (11 * 4 + 2 * 3 + 15)
+    # in 4, those of 99 and 100 with 300 in 3, and the controls root's 1,410 in 15. The
+    # second stage's seeds (config/second_stage_l40.yaml) have batches of their own: 96 more
+    # seeds at team_matched (2,016 cells in 21; per percentile root 1,056 in 11 or 960 in 10;
+    # 4,512 in 46 at the controls root) and 75 at gp_l40 (1,575 in 16; 825 in 9 or 750 in 8;
+    # 3,525 in 36).
+    first = 2 + 18 * 7 + 2 * 10 + 24 + 4 * (11 * 4 + 2 * 3 + 15)
+    expected = first + 21 + (11 * 11 + 2 * 10 + 46) + 16 + (11 * 9 + 2 * 8 + 36)
     assert simulate_rules(snakemake(workdir(tmp_path), "--list-rules")) == expected
 
 
 @pytest.mark.slow
 def test_under_the_budget_every_root_but_the_default_has_larger_batches(tmp_path):
     # The default replication keeps its 2; every other root's batches hold up to the
-    # smallest common size that fits: 4 per study point (6 for the 990 of a point whose
-    # planning reads values), 1 per match candidate, 2 per frontier percentile root and
-    # 9 per controls root.
+    # smallest common size that fits (330 to 352 simulated cells): at 30 seeds 2 per study
+    # point (3 for the 990 of a point whose planning reads values), 1 per match candidate,
+    # 1 per frontier percentile root and 5 per controls root (1,410). A second stage's
+    # seeds add their own: at team_matched 7 (2,016), 4 or 3 per percentile root (1,056 or
+    # 960) and 14 (4,512); at gp_l40 5 (1,575), 3 (825 or 750) and 11 (3,525).
     result = snakemake(workdir(tmp_path), "--list-rules", "--config", *profile_config())
-    assert simulate_rules(result) == 2 + 18 * 4 + 2 * 6 + 24 + 4 * (13 * 2 + 9)
+    first = 2 + 18 * 2 + 2 * 3 + 24 + 4 * (13 * 1 + 5)
+    assert simulate_rules(result) == first + 7 + (11 * 4 + 2 * 3 + 14) + 5 + (13 * 3 + 11)
 
 
 @pytest.mark.parametrize("budget, message", [
-    ("200", "200 jobs cannot hold the study and the frontier, which need at least 214"),
+    ("200", "200 jobs cannot hold the study and the frontier, which need at least 244"),
     ("0", "0 is less than the minimum of 1"),
     ("many", "'many' is not of type 'integer', 'null'"),
 ])

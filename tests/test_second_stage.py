@@ -100,9 +100,16 @@ def test_a_plan_sets_each_points_seeds(tmp_path):
     assert study_points(study(None))["a"]["experiment"]["seeds"] == list(range(30))
 
 
+def test_a_plan_leaves_out_the_points_the_configuration_does_not_have(tmp_path):
+    # a configuration without the plan's points (here 20 first-stage seeds) runs one stage
+    plan = write_plan(tmp_path / "plan.yaml", {"z": 45, "a": 40})
+    assert {n: len(p["experiment"]["seeds"]) for n, p in study_points(study(plan)).items()} == {"a": 40, "b": 30}
+    other = write_plan(tmp_path / "other.yaml", {"z": 45}, first=20)
+    assert {n: len(p["experiment"]["seeds"]) for n, p in study_points(study(other)).items()} == {"a": 30, "b": 30}
+
+
 @pytest.mark.parametrize("points, first, message", [
     ({"a": 45}, 20, "made from 20 first-stage seeds"),
-    ({"z": 45}, 30, r"not study points: \['z'\]"),
     ({"a": 151}, 30, r"outside \[study.seeds, study.second_stage.cap\]"),
 ])
 def test_a_bad_plan_fails_naming_the_key(tmp_path, points, first, message):
@@ -141,21 +148,30 @@ def test_the_committed_plan_follows_from_its_own_widths_by_the_rule():
             assert n >= max([n1, *asked]) and (kind == "claim" or n == max([n1, *asked]))
 
 
-def test_plan_seeds_reads_the_first_stage_and_refuses_a_second(tmp_path, monkeypatch):
+def test_plan_seeds_reads_the_first_stage_and_refuses_a_second(tmp_path):
     from msgutil import cli  # noqa: PLC0415
 
     committed = yaml.safe_load((CONFIG / "config.yaml").read_text())["study"]["points"]  # removed key by key: null
     cfg = tmp_path / "cfg.yaml"
     cfg.write_text(yaml.safe_dump({"study": {"dir": str(tmp_path / "study"),
-                                             "points": dict.fromkeys(committed) | {"a": {}},
-                                             "match": None, "match_team": None},
+                                             "points": dict.fromkeys(committed) | {"a": {}, "b": {}},
+                                             "match": None, "match_team": None, "second_stage": {"plan": None}},
                                    "frontier": {"points": []}}))
-    (tmp_path / "study" / "a" / "stats").mkdir(parents=True)
-    frame = claims([0.5, 2.0]).assign(n_seeds=30)
-    frame.to_csv(tmp_path / "study" / "a" / "stats" / "claims.csv", index=False)
+    for name, widths in (("a", [0.5, 2.0]), ("b", [1.5])):
+        (tmp_path / "study" / name / "stats").mkdir(parents=True)
+        claims(widths).assign(n_seeds=30).to_csv(tmp_path / "study" / name / "stats" / "claims.csv", index=False)
     out = tmp_path / "plan.yaml"
-    assert cli.main(["plan-seeds", "--config", str(CONFIG / "config.yaml"), "--config", str(cfg), "--out", str(out)]) == 0
-    assert yaml.safe_load(out.read_text())["points"] == {"a": 121}
-    frame.assign(n_seeds=121).to_csv(tmp_path / "study" / "a" / "stats" / "claims.csv", index=False)
+    args = ["plan-seeds", "--config", str(CONFIG / "config.yaml"), "--config", str(cfg), "--out", str(out)]
+    assert cli.main(args) == 0
+    assert yaml.safe_load(out.read_text())["points"] == {"a": 121, "b": 68}
+    assert cli.main([*args, "--points", "b"]) == 0
+    only_b = yaml.safe_load(out.read_text())
+    assert only_b["points"] == {"b": 68} and only_b["selected_points"] == ["b"]
+    assert {e["point"] for e in only_b["estimands"]} == {"b"}
+    with pytest.raises(SystemExit, match=r"--points: not study points of the plan: \['c'\]"):
+        cli.main([*args, "--points", "c"])
+    with pytest.raises(SystemExit, match="study.second_stage.plan is set"):
+        cli.main([*args[:3], *args[5:]])  # the committed config runs a plan
+    claims([0.5, 2.0]).assign(n_seeds=121).to_csv(tmp_path / "study" / "a" / "stats" / "claims.csv", index=False)
     with pytest.raises(SystemExit, match="not from study.seeds = 30 first-stage seeds"):
-        cli.main(["plan-seeds", "--config", str(CONFIG / "config.yaml"), "--config", str(cfg), "--out", str(out)])
+        cli.main(args)

@@ -98,9 +98,15 @@ def plan_seeds(args) -> int:
         raise SystemExit(f"error: claims not from study.seeds = {study['seeds']} first-stage seeds: {wrong}")
     comparisons = {name: frame(name, "frontier_comparisons.csv") for name in config["frontier"]["points"]}
     plan = second_stage.plan(claims, comparisons, study["seeds"], study["second_stage"]["cap"])
+    if args.points:
+        try:
+            plan = second_stage.restrict(plan, args.points)
+        except ValueError as err:
+            raise SystemExit(f"error: --points: {err}") from None
+    only = f"# Only at {', '.join(args.points)}; every other point keeps study.seeds.\n" if args.points else ""
     header = (f"# The second stage of seeds, written by `msgutil plan-seeds` from the first stage's CI widths\n"
               f"# under {study['dir']} (docs/interpretations.md, \"Second stage of seeds\"); it runs where\n"
-              f"# study.second_stage.plan names this file.\n")
+              f"# study.second_stage.plan names this file.\n{only}")
     Path(args.out).write_text(header + yaml.safe_dump(plan, sort_keys=False, allow_unicode=True))
     print(f"wrote {args.out}: seeds per point {plan['points']}")
     return 0
@@ -126,6 +132,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     plan = sub.add_parser("plan-seeds", help="the second stage's seeds per point, from the first stage's spread")
     plan.add_argument("--config", action="append", help=f"config YAML, repeatable (default {DEFAULT_CONFIG})")
+    plan.add_argument("--points", nargs="+", metavar="POINT",
+                      help="run the plan at these study points only (the others keep study.seeds)")
     plan.add_argument("--out", default="config/second_stage.yaml")
     plan.set_defaults(func=plan_seeds)
 

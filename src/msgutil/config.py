@@ -316,19 +316,19 @@ def study_points(config: dict) -> dict:
 
 def second_stage_seeds(config: dict, names: list[str]) -> dict:
     """{point: evaluation seeds}: study.seeds, or each point's in study.second_stage.plan
-    (``msgutil.stats.second_stage``); a bad plan raises ConfigError naming the key."""
+    (``msgutil.stats.second_stage``); the plan's points that are not among ``names`` are
+    left out, and a bad plan for the others raises ConfigError naming the key."""
     study, path = config["study"], config["study"]["second_stage"]["plan"]
     if path is None:
         return dict.fromkeys(names, study["seeds"])
     try:
         plan = yaml.safe_load(Path(path).read_text())
-        planned, first = dict(plan["points"]), int(plan["first_stage_seeds"])
+        planned, first = {p: n for p, n in dict(plan["points"]).items() if p in names}, int(plan["first_stage_seeds"])
     except (OSError, yaml.YAMLError, KeyError, TypeError, ValueError) as err:
         raise ConfigError(f"config key study.second_stage.plan: {path} is not a readable plan ({err})") from None
     low, high = study["seeds"], study["second_stage"]["cap"]
-    unknown, beyond = sorted(set(planned) - set(names)), {p: n for p, n in planned.items() if not low <= n <= high}
-    for bad, why in ((first != low, f"was made from {first} first-stage seeds, study.seeds is {low}"),
-                     (unknown, f"names points that are not study points: {unknown}"),
+    beyond = {p: n for p, n in planned.items() if not low <= n <= high}
+    for bad, why in ((planned and first != low, f"was made from {first} first-stage seeds, study.seeds is {low}"),
                      (beyond, f"gives seeds outside [study.seeds, study.second_stage.cap] = [{low}, {high}]: {beyond}")):
         if bad:
             raise ConfigError(f"config key study.second_stage.plan: {path} {why}")

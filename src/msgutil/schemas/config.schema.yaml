@@ -509,8 +509,8 @@ properties:
         description: >
           The second stage of seeds (docs/interpretations.md, "Second stage of seeds"): plan
           is a file written by `msgutil plan-seeds` from the first stage's spread, whose
-          seeds per point replace study.seeds (null: one stage); cap is the most seeds the
-          plan gives a point.
+          seeds per point replace study.seeds (null: one stage; the default runs it at the
+          two points at 40 m only); cap is the most seeds the plan gives a point.
         type: object
         additionalProperties: false
         default: {}
@@ -518,7 +518,7 @@ properties:
           plan:
             type: [string, "null"]
             minLength: 1
-            default: null
+            default: config/second_stage_l40.yaml
           cap:
             type: integer
             minimum: 2

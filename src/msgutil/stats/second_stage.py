@@ -76,6 +76,19 @@ def plan(claims: dict, comparisons: dict, n_seeds: int, cap: int) -> dict:
             "frontier": frontier, "estimands": estimands}
 
 
+def restrict(plan_: dict, points: list[str]) -> dict:
+    """The plan run at ``points`` only: their seeds, frontiers and estimands, every other
+    point left at the first stage's seeds; ``selected_points`` records the choice. Raises
+    ValueError for a name that is not a point of the plan."""
+    unknown = sorted(set(points) - set(plan_["points"]))
+    if unknown:
+        raise ValueError(f"not study points of the plan: {unknown}")
+    return plan_ | {"selected_points": list(points),
+                    "points": {p: n for p, n in plan_["points"].items() if p in points},
+                    "frontier": {p: n for p, n in plan_["frontier"].items() if p in points},
+                    "estimands": [e for e in plan_["estimands"] if e["point"] in points]}
+
+
 def changed_verdicts(plan_: dict, claims: dict, comparisons: dict) -> list[dict]:
     """The estimands whose verdict (claims) or statement (frontier) now differs from the first
     stage's in ``plan_``: {point, kind, estimand, first_stage, now}."""
