@@ -132,7 +132,17 @@ def test_the_reports_say_the_rule_the_seeds_and_what_changed():
     assert "- `a` `c0`: inconclusive → **negligible**" in text and "`c1`" not in text
     assert rough_edges(text) == []
     unchanged = "\n".join(second_stage_lines(plan, [], "claim"))
-    assert "No verdict changed between the stages." in unchanged
+    assert "No verdict changed between the stages." in unchanged and "points only" not in unchanged
+    only_a = "\n".join(second_stage_lines(second_stage.restrict(plan, ["a"]), [], "claim"))
+    assert "| `a` | 121 |" in only_a and "`b`" not in only_a
+    assert "every other point keeps its 30 first-stage seeds" in only_a
+
+
+def test_the_committed_configurations_plan_is_the_whole_plan_at_its_points():
+    whole = yaml.safe_load((CONFIG / "second_stage.yaml").read_text())
+    path = yaml.safe_load((CONFIG / "config.yaml").read_text())["study"]["second_stage"]["plan"]
+    run = yaml.safe_load((CONFIG.parent / path).read_text())
+    assert run == second_stage.restrict(whole, run["selected_points"])
 
 
 def test_the_committed_plan_follows_from_its_own_widths_by_the_rule():

@@ -331,6 +331,9 @@ def second_stage_lines(plan: dict, changed: list[dict], kind: str) -> list[str]:
              f"{plan['cap']} per point. It reads the first stage's CI widths only.", "",
              "| Point | Seeds | Of them for its frontier |", "|:---|---:|---:|"]
     lines += [f"| `{p}` | {n} | {plan['frontier'].get(p, '')} |" for p, n in plan["points"].items()]
+    if plan.get("selected_points"):
+        lines += ["", f"The second stage ran at these points only (`msgutil plan-seeds --points`); every other "
+                  f"point keeps its {plan['first_stage_seeds']} first-stage seeds."]
     beyond = [e for e in plan["estimands"] if e["kind"] == kind and not e["within_cap"]]
     plural = "s" if len(beyond) != 1 else ""
     lines += ["", f"{len(beyond)} estimand{plural} would need more than {plan['cap']} seeds: the second stage "
