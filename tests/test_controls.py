@@ -303,3 +303,14 @@ def test_the_verdict_tables_say_better_equivalent_or_undecided_with_the_seeds():
     # gap 0 +- 6 shrinks within +-1.84 at more than 30 (6 / 1.84)^2 = 318.98 seeds
     assert rows["Ego-reward"] == f"undecided ({math.floor(30 * (6 / 1.84) ** 2) + 1} seeds)"
 
+
+
+def test_the_environments_report_gives_each_environments_seeds():
+    from msgutil.reports.environments import _seeds_text  # noqa: PLC0415
+
+    def env(point, n):
+        return {"point": point, "claims": pd.DataFrame({"n_seeds": [n, n, np.nan]})}
+
+    same = {"A": env("a", 30), "B": env("b", 30)}
+    assert _seeds_text(same) == "30"
+    assert _seeds_text(same | {"C": env("c", 126), "D": env("d", 105)}) == "30 (`c` 126, `d` 105)"

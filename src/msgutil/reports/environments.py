@@ -4,6 +4,7 @@ load-accuracy frontier next to each other."""
 from __future__ import annotations
 
 import math
+from collections import Counter
 
 import pandas as pd
 
@@ -248,6 +249,14 @@ def _summary(environments: dict) -> list[str]:
     return lines
 
 
+def _seeds_text(environments: dict) -> str:
+    """'30' when every environment's claims have 30 seeds, else '30 (`team_matched` 126, ...)'."""
+    seeds = {env["point"]: int(env["claims"]["n_seeds"].max()) for env in environments.values()}
+    common = Counter(seeds.values()).most_common(1)[0][0]
+    others = [f"`{p}` {n}" for p, n in seeds.items() if n != common]
+    return f"{common} ({', '.join(others)})" if others else f"{common}"
+
+
 def environments_markdown(environments: dict, reported: dict, max_load: float, second_stage: list[str] = ()) -> str:
     """results/environments.md: a section per environment (the synthetic default and the real
     scenes) with Table I and its CIs beside the paper's, every claim's verdict and, where one
@@ -265,7 +274,7 @@ def environments_markdown(environments: dict, reported: dict, max_load: float, s
         "The synthetic default scene, the synthetic scene and GP length scale matched to the "
         "paper's Always and Never rows (`team_matched`) and the default scene with the GP length scale "
         "held at 40 m (`gp_l40`), beside the real AVIRIS Jasper Ridge scene, whole and as its reservoir "
-        "alone (study points, 30 seeds each; verdicts as in `study.md`).",
+        f"alone (study points with {_seeds_text(environments)} seeds; verdicts as in `study.md`).",
         "",
     ]
     lines += _summary(environments) + list(second_stage)
