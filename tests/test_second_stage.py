@@ -128,11 +128,11 @@ def test_the_reports_say_the_rule_the_seeds_and_what_changed():
     now = {"a": claims([1.0, 4.0], verdicts=["negligible", "inconclusive"]), "b": claims([0.4])}
     text = "\n".join(second_stage_lines(plan, second_stage.changed_verdicts(plan, now, {}), "claim"))
     assert "| `a` | 121 |" in text and "| `b` | 30 |" in text
-    assert "1 estimand would need more than 150 seeds" in text
+    assert "1 of the claims' estimands would need more than 150 seeds" in text
     assert "- `a` `c0`: inconclusive → **negligible**" in text and "`c1`" not in text
     assert rough_edges(text) == []
     unchanged = "\n".join(second_stage_lines(plan, [], "claim"))
-    assert "No verdict changed between the stages." in unchanged and "points only" not in unchanged
+    assert "No verdict of the claims' estimands changed between the stages." in unchanged and "points only" not in unchanged
     only_a = "\n".join(second_stage_lines(second_stage.restrict(plan, ["a"]), [], "claim"))
     assert "| `a` | 121 |" in only_a and "`b`" not in only_a
     assert "every other point keeps its 30 first-stage seeds" in only_a

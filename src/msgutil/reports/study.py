@@ -335,16 +335,19 @@ def second_stage_lines(plan: dict, changed: list[dict], kind: str) -> list[str]:
         lines += ["", f"The second stage ran at these points only (`msgutil plan-seeds --points`); every other "
                   f"point keeps its {plan['first_stage_seeds']} first-stage seeds."]
     beyond = [e for e in plan["estimands"] if e["kind"] == kind and not e["within_cap"]]
-    plural = "s" if len(beyond) != 1 else ""
-    lines += ["", f"{len(beyond)} estimand{plural} would need more than {plan['cap']} seeds: the second stage "
-              "does not aim at them." if beyond else f"No estimand would need more than {plan['cap']} seeds.", ""]
+    of = {"claim": "claims' estimands", "frontier": "equal-load comparisons"}[kind]
+    lines += ["", f"{len(beyond)} of the {of} would need more than {plan['cap']} seeds: the second stage "
+              "does not aim at them." if beyond else f"None of the {of} would need more than {plan['cap']} seeds.",
+              ""]
     mine = [c for c in changed if c["kind"] == kind]
     if mine:
-        lines += ["Verdicts that changed between the stages:", ""]
+        lines += [f"Verdicts of the {of} that changed between the stages:", ""]
         lines += [f"- `{c['point']}` `{c['estimand']}`: {c['first_stage']} → **{c['now']}**" for c in mine]
     else:
-        lines += ["No verdict changed between the stages."]
-    return lines + [""]
+        lines += [f"No verdict of the {of} changed between the stages."]
+    other = {"claim": "the equal-load comparisons' are in `environments.md`",
+             "frontier": "the claims' are in `study.md`"}[kind]
+    return lines + ["", f"These are the {of}; {other}.", ""]
 
 
 def study_markdown(claims: pd.DataFrame, tables_ci: dict, matched: list, reported: dict, readings: dict,
