@@ -32,8 +32,33 @@ from msgutil.config import (
 from msgutil.sim.controls import source_hash
 from msgutil.sim.probe import check_methods
 
+# Files the workflow ships (paper/reported.yaml, the Jasper Ridge scene in data/, the
+# second stage's plan in config/) are read from the workflow's own repository, so that it
+# also runs as a Snakemake module from another directory. A relative path that exists
+# from the working directory is used as
+# given, so a run from the repository root reads the same paths as before, and a user's
+# own raster stays relative to the user's directory (config/README.md, "Paths").
+WORKFLOW_ROOT = os.path.dirname(os.path.dirname(workflow.current_basedir))
+SHIPPED_DIRS = ("config", "data", "paper")
+
+
+def shipped(path):
+    """``path``, or for a relative path under SHIPPED_DIRS that does not exist from the
+    working directory, the workflow's own copy (relative to the working directory)."""
+    if (
+        os.path.isabs(path)
+        or os.path.exists(path)
+        or path.split("/")[0] not in SHIPPED_DIRS
+    ):
+        return path
+    own = os.path.join(WORKFLOW_ROOT, path)
+    return os.path.relpath(own) if os.path.exists(own) else path
+
+
 try:
     _validated = validate(config)
+    _stage = _validated["study"]["second_stage"]
+    _stage["plan"] = _stage["plan"] and shipped(_stage["plan"])
     POINTS = study_points(_validated)
     CANDIDATES = match_candidates(_validated)
     TEAM_CANDIDATES = match_team_candidates(_validated)
@@ -50,28 +75,6 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ[_var] = str(BLAS_THREADS)
 
 ENV = "../envs/msgutil.yaml"
-
-# Files the workflow ships (paper/reported.yaml, the Jasper Ridge scene in data/) are read
-# from the workflow's own repository, so that it also runs as a Snakemake module from
-# another directory. A relative path that exists from the working directory is used as
-# given, so a run from the repository root reads the same paths as before, and a user's
-# own raster stays relative to the user's directory (config/README.md, "Paths").
-WORKFLOW_ROOT = os.path.dirname(os.path.dirname(workflow.current_basedir))
-SHIPPED_DIRS = ("data", "paper")
-
-
-def shipped(path):
-    """``path``, or for a relative path under data/ or paper/ that does not exist from the
-    working directory, the workflow's own copy (relative to the working directory)."""
-    if (
-        os.path.isabs(path)
-        or os.path.exists(path)
-        or path.split("/")[0] not in SHIPPED_DIRS
-    ):
-        return path
-    own = os.path.join(WORKFLOW_ROOT, path)
-    return os.path.relpath(own) if os.path.exists(own) else path
-
 
 REPORTED = shipped("paper/reported.yaml")
 RESULTS = config["output"]["dir"]
