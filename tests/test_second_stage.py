@@ -171,7 +171,8 @@ def test_plan_seeds_reads_the_first_stage_and_refuses_a_second(tmp_path):
         (tmp_path / "study" / name / "stats").mkdir(parents=True)
         claims(widths).assign(n_seeds=30).to_csv(tmp_path / "study" / name / "stats" / "claims.csv", index=False)
     out = tmp_path / "plan.yaml"
-    args = ["plan-seeds", "--config", str(CONFIG / "config.yaml"), "--config", str(cfg), "--out", str(out)]
+    committed_only = ["plan-seeds", "--config", str(CONFIG / "config.yaml"), "--out", str(out)]
+    args = [*committed_only, "--config", str(cfg)]
     assert cli.main(args) == 0
     assert yaml.safe_load(out.read_text())["points"] == {"a": 121, "b": 68}
     assert cli.main([*args, "--points", "b"]) == 0
@@ -181,7 +182,7 @@ def test_plan_seeds_reads_the_first_stage_and_refuses_a_second(tmp_path):
     with pytest.raises(SystemExit, match=r"--points: not study points of the plan: \['c'\]"):
         cli.main([*args, "--points", "c"])
     with pytest.raises(SystemExit, match="study.second_stage.plan is set"):
-        cli.main([*args[:3], *args[5:]])  # the committed config runs a plan
+        cli.main(committed_only)  # the committed config runs a plan
     claims([0.5, 2.0]).assign(n_seeds=121).to_csv(tmp_path / "study" / "a" / "stats" / "claims.csv", index=False)
     with pytest.raises(SystemExit, match="not from study.seeds = 30 first-stage seeds"):
         cli.main(args)

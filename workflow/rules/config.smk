@@ -35,9 +35,9 @@ from msgutil.sim.probe import check_methods
 # Files the workflow ships (paper/reported.yaml, the Jasper Ridge scene in data/, the
 # second stage's plan in config/) are read from the workflow's own repository, so that it
 # also runs as a Snakemake module from another directory. A relative path that exists
-# from the working directory is used as
-# given, so a run from the repository root reads the same paths as before, and a user's
-# own raster stays relative to the user's directory (config/README.md, "Paths").
+# from the working directory is used as given, so a run from the repository root reads
+# the same paths as before, and a user's own raster stays relative to the user's
+# directory (config/README.md, "Paths").
 WORKFLOW_ROOT = os.path.dirname(os.path.dirname(workflow.current_basedir))
 SHIPPED_DIRS = ("config", "data", "paper")
 

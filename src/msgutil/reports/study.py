@@ -322,6 +322,11 @@ def _by_reading(claims: pd.DataFrame, readings: dict) -> list[str]:
     return lines + ["", *sentences, ""]
 
 
+# {kind of estimand: (what the report calls them, where the other kind's changes are listed)}
+SECOND_STAGE_KINDS = {"claim": ("claims' estimands", "the equal-load comparisons' are in `environments.md`"),
+                      "frontier": ("equal-load comparisons", "the claims' are in `study.md`")}
+
+
 def second_stage_lines(plan: dict, changed: list[dict], kind: str) -> list[str]:
     """The second stage in words: its rule, the seeds per point, the estimands beyond the cap
     and the ``changed`` verdicts (``second_stage.changed_verdicts``) of estimands of ``kind``."""
@@ -335,7 +340,7 @@ def second_stage_lines(plan: dict, changed: list[dict], kind: str) -> list[str]:
         lines += ["", f"The second stage ran at these points only (`msgutil plan-seeds --points`); every other "
                   f"point keeps its {plan['first_stage_seeds']} first-stage seeds."]
     beyond = [e for e in plan["estimands"] if e["kind"] == kind and not e["within_cap"]]
-    of = {"claim": "claims' estimands", "frontier": "equal-load comparisons"}[kind]
+    of, other = SECOND_STAGE_KINDS[kind]
     lines += ["", f"{len(beyond)} of the {of} would need more than {plan['cap']} seeds: the second stage "
               "does not aim at them." if beyond else f"None of the {of} would need more than {plan['cap']} seeds.",
               ""]
@@ -345,8 +350,6 @@ def second_stage_lines(plan: dict, changed: list[dict], kind: str) -> list[str]:
         lines += [f"- `{c['point']}` `{c['estimand']}`: {c['first_stage']} → **{c['now']}**" for c in mine]
     else:
         lines += [f"No verdict of the {of} changed between the stages."]
-    other = {"claim": "the equal-load comparisons' are in `environments.md`",
-             "frontier": "the claims' are in `study.md`"}[kind]
     return lines + ["", f"These are the {of}; {other}.", ""]
 
 
