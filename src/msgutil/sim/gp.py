@@ -22,6 +22,8 @@ from scipy.linalg import LinAlgError
 from scipy.linalg.lapack import dpotrf, dtrtrs
 from scipy.sparse.linalg import LinearOperator, cg
 
+from msgutil.sim.kernels import forward_blocks, gather_kernel
+
 # Relative residual at which the pooled model's conjugate-gradient solve stops.
 POOLED_CG_RTOL = 1e-14
 # How many generations of ancestors' L^-1 K(X, P) memos a model derives from.
@@ -65,13 +67,14 @@ class Lattice:
         return len(self.y_m), len(self.x_m)
 
     def kernel(self, rows_a, cols_a, rows_b, cols_b) -> np.ndarray:
-        """Cross-covariance (len(a), len(b)) between lattice points a and b.
+        """Cross-covariance (len(a), len(b)) between lattice points a and b: the entries
+        s^2 Ky[r, r'] * Kx[c, c'] (``msgutil.sim.kernels.gather_kernel``)."""
+        return gather_kernel(self._s2_ky, self.Kx, _index(rows_a), _index(cols_a), _index(rows_b), _index(cols_b))
 
-        Gathers columns, then rows (two ``take`` calls are much faster than
-        ``np.ix_``); the entries are s^2 Ky[r, r'] * Kx[c, c'] either way.
-        """
-        out = self._s2_ky.take(rows_b, 1).take(rows_a, 0)
-        return np.multiply(out, self.Kx.take(cols_b, 1).take(cols_a, 0), out=out)
+
+def _index(points) -> np.ndarray:
+    """points as a C-contiguous intp array (no copy when they already are one)."""
+    return np.ascontiguousarray(points, dtype=np.intp)
 
 
 def _solve_lower(corner: np.ndarray, b: np.ndarray, trans: int = 0) -> np.ndarray:
@@ -192,11 +195,7 @@ class LatticeGP:
         if done:
             out[:done] = known
         rhs = self.lattice.kernel(self.rows[done:], self.cols[done:], rows, cols)  # (n - done, m)
-        for lower, corner in self.blocks:
-            start, stop = lower.shape[1], lower.shape[1] + len(corner)
-            if start >= done:
-                b = rhs[start - done:stop - done]  # minus nothing for the first block (b - 0 would be b)
-                out[start:stop] = _solve_lower(corner, b - lower @ out[:start] if start else b)
+        forward_blocks(self.blocks, rhs, out, done)
         return out
 
     def whitened(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:

@@ -18,6 +18,7 @@ import weakref
 import numpy as np
 
 from msgutil.sim.gp import LatticeGP, NumericalError
+from msgutil.sim.kernels import kde_exponents
 
 INV_SQRT_2PI = 1.0 / np.sqrt(2.0 * np.pi)
 # exp(w) is below the smallest normal double (np.finfo(float).tiny = 2.2251e-308) for
@@ -99,7 +100,7 @@ def _kernel_sum(at: float, values: np.ndarray, bandwidth: float, low: float, hig
     are computed in full. Under rounding -0.5 z z is still monotone in |at - v|,
     so whether any term is tiny is decided at low and high, on float scalars.
     """
-    w = _exponents(at, values, bandwidth)
+    w = kde_exponents(at, values, bandwidth)
     if _exponent(at, low, bandwidth) >= EXP_TINY_BELOW and _exponent(at, high, bandwidth) >= EXP_TINY_BELOW:
         return np.exp(w, out=w).sum()  # no tiny term (a NaN takes the general path below)
     tiny = w < EXP_TINY_BELOW
@@ -109,20 +110,11 @@ def _kernel_sum(at: float, values: np.ndarray, bandwidth: float, low: float, hig
     low_sum = w.sum()
     if low_sum == high_sum:
         return low_sum
-    return np.exp(_exponents(at, values, bandwidth)).sum()  # the bounds differ (or the sum is NaN)
-
-
-def _exponents(at: float, values: np.ndarray, bandwidth: float) -> np.ndarray:
-    """(n,) -0.5 z z with z = (at - values) / bandwidth, in place but in the original order of operations."""
-    z = np.subtract(at, values)
-    z /= bandwidth
-    w = np.multiply(z, -0.5)
-    w *= z
-    return w
+    return np.exp(kde_exponents(at, values, bandwidth)).sum()  # the bounds differ (or the sum is NaN)
 
 
 def _exponent(at: float, value: float, bandwidth: float) -> float:
-    """-0.5 z z of one value, in ``_exponents``' order of operations."""
+    """-0.5 z z of one value, in ``msgutil.sim.kernels.kde_exponents``' order of operations."""
     z = (at - value) / bandwidth
     return z * -0.5 * z
 

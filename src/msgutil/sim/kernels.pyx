@@ -1,0 +1,125 @@
+# cython: language_level=3, boundscheck=False, wraparound=False, initializedcheck=False, cdivision=True
+"""The compiled inner loops of the GP and the objective.
+
+Each function does what its numpy counterpart in ``msgutil.sim.gp`` or
+``msgutil.sim.objective`` did, with the same floating-point operations in the same
+order, without Python's cost per call:
+
+- ``gather_kernel``: the separable kernel s^2 Ky[r, r'] * Kx[c, c'] between two point sets;
+- ``forward_blocks``: block forward substitution L^-1 K(X, P), each block one BLAS dgemm
+  (the product ``lower @ solved``, as numpy's matmul calls it) and one LAPACK dtrtrs
+  (as scipy.linalg.lapack.dtrtrs calls it), both through scipy's Cython interface;
+- ``kde_exponents``: -0.5 z z with z = (at - v) / h, elementwise;
+
+Arrays are float64 and C-contiguous unless a docstring says otherwise; index arrays
+are intp. The module is built by ``pip install`` (setup.py); nothing falls back to a
+Python path when it is missing.
+"""
+
+from scipy.linalg.cython_blas cimport dgemm
+from scipy.linalg.cython_lapack cimport dtrtrs
+
+import numpy as np
+from scipy.linalg import LinAlgError
+
+
+def gather_kernel(const double[:, ::1] s2_ky, const double[:, ::1] kx,
+                  const Py_ssize_t[::1] rows_a, const Py_ssize_t[::1] cols_a,
+                  const Py_ssize_t[::1] rows_b, const Py_ssize_t[::1] cols_b):
+    """(len(a), len(b)) s2_ky[rows_a[i], rows_b[j]] * kx[cols_a[i], cols_b[j]].
+
+    s2_ky: (ny, ny) s^2 Ky; kx: (nx, nx) Kx; the index arrays are lattice rows and
+    columns of the points a and b (checked against the lattice's bounds).
+    """
+    cdef Py_ssize_t na = rows_a.shape[0], nb = rows_b.shape[0], i, j, ra, ca
+    _check_indices(rows_a, s2_ky.shape[0], "rows")
+    _check_indices(rows_b, s2_ky.shape[0], "rows")
+    _check_indices(cols_a, kx.shape[0], "cols")
+    _check_indices(cols_b, kx.shape[0], "cols")
+    if cols_a.shape[0] != na or cols_b.shape[0] != nb:
+        raise ValueError("gather_kernel: rows and cols of a point set differ in length")
+    out = np.empty((na, nb))
+    cdef double[:, ::1] o = out
+    with nogil:
+        for i in range(na):
+            ra, ca = rows_a[i], cols_a[i]
+            for j in range(nb):
+                o[i, j] = s2_ky[ra, rows_b[j]] * kx[ca, cols_b[j]]
+    return out
+
+
+cdef _check_indices(const Py_ssize_t[::1] index, Py_ssize_t size, str what):
+    cdef Py_ssize_t i
+    for i in range(index.shape[0]):
+        if index[i] < 0 or index[i] >= size:
+            raise IndexError(f"gather_kernel: lattice {what} index {index[i]} outside [0, {size})")
+
+
+def forward_blocks(blocks, rhs, out, Py_ssize_t done):
+    """Fill out[done:] (n, m) with L^-1 K(X, P), by block forward substitution.
+
+    blocks: the block rows of L, each (lower (m_b, s_b) C-contiguous, corner (m_b, m_b)
+    lower triangular, Fortran-contiguous) with s_b the block's first row; rhs: (n - done, m)
+    K(X[done:], P); out: (n, m), whose first done rows already hold the solved rows (done
+    is a block boundary). Per block: b - lower @ out[:s_b], the product by dgemm as numpy's
+    matmul computes it (by numpy itself where it is a matrix-vector product, m_b = 1 or
+    m = 1, which numpy computes by gemv); then corner^-1 of it by dtrtrs on a Fortran
+    copy, as scipy's wrapper makes.
+    """
+    cdef double[:, ::1] r = rhs, o = out
+    cdef Py_ssize_t m = o.shape[1], start, stop, size, i, j
+    cdef double[:, ::1] lower, vector_product
+    cdef double[::1, :] corner
+    cdef int n_p = <int>m, n_b, n_k, info = 0
+    cdef double one = 1.0, zero = 0.0
+    cdef char no = b'N', low = b'L'
+    cdef bint by_numpy
+    if m == 0:
+        return
+    largest = max((len(c) for _, c in blocks), default=0)
+    cdef double[::1] product = np.empty(largest * m), solve = np.empty(largest * m)
+    for block in blocks:
+        lower, corner = block
+        start, size = lower.shape[1], corner.shape[0]
+        stop = start + size
+        if start < done:
+            continue
+        if corner.shape[1] != size or lower.shape[0] != size or stop > o.shape[0] or stop - done > r.shape[0]:
+            raise ValueError("forward_blocks: a block's shapes do not fit the factor")
+        n_b, n_k = <int>size, <int>start
+        by_numpy = start > 0 and (size == 1 or m == 1)
+        if by_numpy:
+            vector_product = block[0] @ out[:start]
+        with nogil:
+            if start:  # row-major C (size, m) = lower (size, start) @ out[:start] (start, m)
+                if not by_numpy:
+                    dgemm(&no, &no, &n_p, &n_b, &n_k, &one, &o[0, 0], &n_p, &lower[0, 0], &n_k,
+                          &zero, &product[0], &n_p)
+                for i in range(size):  # Fortran copy of b - C
+                    for j in range(m):
+                        solve[i + j * size] = r[start - done + i, j] - (
+                            vector_product[i, j] if by_numpy else product[i * m + j])
+            else:
+                for i in range(size):
+                    for j in range(m):
+                        solve[i + j * size] = r[start - done + i, j]
+            dtrtrs(&low, &no, &no, &n_b, &n_p, &corner[0, 0], &n_b, &solve[0], &n_b, &info)
+            if info == 0:
+                for i in range(size):
+                    for j in range(m):
+                        o[start + i, j] = solve[i + j * size]
+        if info:
+            raise LinAlgError(f"singular matrix: resolution failed at diagonal {info - 1}")
+
+
+def kde_exponents(double at, const double[::1] values, double bandwidth):
+    """(n,) -0.5 z z with z = (at - values) / bandwidth, for values (n,)."""
+    cdef Py_ssize_t i, n = values.shape[0]
+    cdef double z
+    out = np.empty(n)
+    cdef double[::1] w = out
+    with nogil:
+        for i in range(n):
+            z = (at - values[i]) / bandwidth
+            w[i] = z * -0.5 * z
+    return out

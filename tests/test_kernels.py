@@ -1,0 +1,148 @@
+"""The compiled inner loops (msgutil.sim.kernels) against the numpy code they replace.
+
+Each oracle is the obvious numpy form of the same operations in the same order, so the
+compiled result must equal it bit for bit, not only to a tolerance; a dense triangular
+solve checks that the substitution solves the right system at all.
+"""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.linalg import LinAlgError, solve_triangular
+from scipy.linalg.lapack import dpotrf, dtrtrs
+
+from msgutil.sim import kernels
+from msgutil.sim.gp import Hyper, Lattice, LatticeGP
+
+
+def test_the_module_is_compiled():
+    """The package has no Python fallback: the module is the built extension."""
+    assert kernels.__file__.endswith((".so", ".pyd"))
+
+
+def _lattice(rng, ny=9, nx=7):
+    hyper = Hyper(length_scale_m=3.0, signal_var=0.7, mean=0.4, noise_var=0.01)
+    return Lattice(np.sort(rng.uniform(0, 20, nx)), np.sort(rng.uniform(0, 30, ny)), hyper)
+
+
+@given(st.integers(0, 2**32 - 1), st.integers(0, 12), st.integers(0, 12))
+@settings(max_examples=40, deadline=None)
+def test_gather_kernel_equals_two_takes_and_a_product(seed, na, nb):
+    rng = np.random.default_rng(seed)
+    lattice = _lattice(rng)
+    ny, nx = lattice.shape
+    ra, ca, rb, cb = (rng.integers(0, size, n) for size, n in ((ny, na), (nx, na), (ny, nb), (nx, nb)))
+    oracle = (lattice.hyper.signal_var * lattice.Ky).take(rb, 1).take(ra, 0) * lattice.Kx.take(cb, 1).take(ca, 0)
+    got = kernels.gather_kernel(lattice.hyper.signal_var * lattice.Ky, lattice.Kx, ra, ca, rb, cb)
+    assert got.shape == (na, nb)
+    np.testing.assert_array_equal(got, oracle)
+
+
+def test_gather_kernel_rejects_an_index_outside_the_lattice():
+    rng = np.random.default_rng(0)
+    lattice = _lattice(rng)
+    s2_ky, kx = lattice.hyper.signal_var * lattice.Ky, lattice.Kx
+    good = np.array([0, 1], dtype=np.intp)
+    with pytest.raises(IndexError, match="rows index 9 outside"):
+        kernels.gather_kernel(s2_ky, kx, np.array([0, 9], dtype=np.intp), good, good, good)
+    with pytest.raises(IndexError, match="cols index -1 outside"):
+        kernels.gather_kernel(s2_ky, kx, good, good, good, np.array([-1, 0], dtype=np.intp))
+    with pytest.raises(ValueError, match="differ in length"):
+        kernels.gather_kernel(s2_ky, kx, good, good[:1], good, good)
+
+
+def _blocks(rng, sizes):
+    """Random SPD matrix (n, n) and its lower Cholesky factor as block rows (lower, corner)."""
+    n = sum(sizes)
+    a = rng.normal(size=(n, n))
+    spd = a @ a.T + n * np.eye(n)
+    chol, info = dpotrf(spd, lower=1, clean=1)
+    assert info == 0
+    blocks, start = [], 0
+    for m in sizes:
+        lower = np.ascontiguousarray(chol[start:start + m, :start])
+        corner = np.asfortranarray(chol[start:start + m, start:start + m])
+        blocks.append((lower, corner))
+        start += m
+    return chol, tuple(blocks)
+
+
+def _forward_numpy(blocks, rhs, known):
+    """The block forward substitution as numpy and scipy's LAPACK wrapper compute it."""
+    done = len(known)
+    out = np.empty((done + len(rhs), rhs.shape[1]))
+    out[:done] = known
+    for lower, corner in blocks:
+        start, stop = lower.shape[1], lower.shape[1] + len(corner)
+        if start >= done:
+            b = rhs[start - done:stop - done]
+            x, info = dtrtrs(corner, b - lower @ out[:start] if start else b, lower=1)
+            assert info == 0
+            out[start:stop] = x
+    return out
+
+
+@given(st.integers(0, 2**32 - 1), st.lists(st.integers(1, 30), min_size=1, max_size=6), st.integers(1, 40),
+       st.integers(0, 5))
+@settings(max_examples=40, deadline=None)
+def test_forward_blocks_equals_the_numpy_substitution_and_solves_the_system(seed, sizes, m, known_blocks):
+    rng = np.random.default_rng(seed)
+    chol, blocks = _blocks(rng, sizes)
+    done = sum(sizes[:min(known_blocks, len(sizes))])
+    full_rhs = rng.normal(size=(sum(sizes), m))
+    exact = solve_triangular(chol, full_rhs, lower=True)
+    known = exact[:done]
+    rhs = full_rhs[done:]
+    out = np.full((sum(sizes), m), np.nan)
+    out[:done] = known
+    kernels.forward_blocks(blocks, rhs, out, done)
+    np.testing.assert_array_equal(out, _forward_numpy(blocks, rhs, known))
+    np.testing.assert_allclose(out, exact, rtol=1e-10, atol=1e-12)
+
+
+def test_forward_blocks_on_a_model_equals_a_dense_solve():
+    """Through LatticeGP: L^-1 K(X, P) for a model of three blocks, with and without an ancestor's memo."""
+    rng = np.random.default_rng(3)
+    lattice = _lattice(rng, 12, 12)
+    gp = LatticeGP(lattice)
+    for _ in range(3):
+        rows, cols = rng.integers(0, 12, 8), rng.integers(0, 12, 8)
+        gp = gp.extend(rows, cols, rng.normal(0.4, 0.2, 8))
+    pr, pc = rng.integers(0, 12, 5), rng.integers(0, 12, 5)
+    dense = solve_triangular(gp.chol, lattice.kernel(gp.rows, gp.cols, pr, pc), lower=True)
+    np.testing.assert_allclose(gp.whitened(pr, pc), dense, rtol=1e-10, atol=1e-12)
+    child = gp.extend(*(rng.integers(0, 12, 4) for _ in range(2)), rng.normal(0.4, 0.2, 4))
+    dense_child = solve_triangular(child.chol, lattice.kernel(child.rows, child.cols, pr, pc), lower=True)
+    np.testing.assert_allclose(child.whitened(pr, pc), dense_child, rtol=1e-10, atol=1e-12)
+
+
+def test_forward_blocks_reports_a_singular_corner():
+    rng = np.random.default_rng(1)
+    _, blocks = _blocks(rng, [3, 3])
+    lower, corner = blocks[1]
+    corner = corner.copy(order="F")
+    corner[1, 1] = 0.0
+    out = np.empty((6, 2))
+    with pytest.raises(LinAlgError, match="resolution failed at diagonal 1"):
+        kernels.forward_blocks((blocks[0], (lower, corner)), rng.normal(size=(6, 2)), out, 0)
+
+
+def test_forward_blocks_rejects_blocks_that_do_not_fit():
+    rng = np.random.default_rng(2)
+    _, blocks = _blocks(rng, [3, 3])
+    with pytest.raises(ValueError, match="do not fit"):
+        kernels.forward_blocks(blocks, rng.normal(size=(5, 2)), np.empty((5, 2)), 0)
+
+
+@given(st.integers(0, 2**32 - 1), st.integers(0, 300), st.floats(1e-3, 10.0))
+@settings(max_examples=40, deadline=None)
+def test_kde_exponents_equal_numpys_four_operations(seed, n, bandwidth):
+    rng = np.random.default_rng(seed)
+    values = rng.normal(size=n)
+    at = float(rng.normal())
+    z = np.subtract(at, values)
+    z /= bandwidth
+    oracle = np.multiply(z, -0.5)
+    oracle *= z
+    np.testing.assert_array_equal(kernels.kde_exponents(at, values, bandwidth), oracle)
