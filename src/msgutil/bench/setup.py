@@ -33,7 +33,7 @@ DAG_LINKS = ("workflow", "config", "paper", "data")
 
 TARGETS = {
     "cell_median_s_max": 1.0,  # every method's default cell median
-    "speedup_min": 100.0,  # reference / fast on the same cell
+    "speedup_min": 500.0,  # reference / fast on the same cell
     "dag_s_max": 40.0,  # full default replication DAG, --cores 2
     "dag_efficiency_max": 1.4,  # DAG wall / its ideal: max(critical path, summed job run times / cores)
     "critical_path_s_max": 8.0,  # fit_gp + calibrate, in-process
