@@ -101,6 +101,56 @@ def test_forward_blocks_equals_the_numpy_substitution_and_solves_the_system(seed
     np.testing.assert_allclose(out, exact, rtol=1e-10, atol=1e-12)
 
 
+@pytest.mark.parametrize(
+    ("sizes", "m", "known_blocks"),
+    [
+        ([25, 25, 25], 100, 0),  # the simulator's shapes: 25-point footprints, 4 candidate cells
+        ([25, 25, 25], 100, 2),  # continued from an ancestor's rows
+        ([3, 1, 4], 5, 0),  # a one-row block: numpy's matmul is a gemv there
+        ([3, 4], 1, 0),  # one column: a gemv too
+        ([1, 4, 2], 6, 1),  # a product with an inner dimension of 1: numpy's plain loop
+    ],
+)
+def test_forward_blocks_equals_the_numpy_substitution_on_fixed_shapes(sizes, m, known_blocks):
+    """Each branch of the product (dgemm, or numpy where its matmul calls no gemm), without
+    relying on the random search to draw it."""
+    rng = np.random.default_rng(sum(sizes) * 100 + m)
+    chol, blocks = _blocks(rng, sizes)
+    done = sum(sizes[:known_blocks])
+    full_rhs = rng.normal(size=(sum(sizes), m))
+    known = _forward_numpy(blocks, full_rhs, np.empty((0, m)))[:done]
+    out = np.full((sum(sizes), m), np.nan)
+    out[:done] = known
+    kernels.forward_blocks(blocks, full_rhs[done:], out, done)
+    np.testing.assert_array_equal(out, _forward_numpy(blocks, full_rhs[done:], known))
+
+
+def test_forward_blocks_rejects_arrays_that_do_not_fit():
+    rng = np.random.default_rng(4)
+    _, blocks = _blocks(rng, [3, 3])
+    with pytest.raises(ValueError, match="rhs 6 x 1 does not fit out 6 x 2"):
+        kernels.forward_blocks(blocks, rng.normal(size=(6, 1)), np.empty((6, 2)), 0)
+    with pytest.raises(ValueError, match="row 2 is inside the block of rows 0 to 3"):
+        kernels.forward_blocks(blocks, rng.normal(size=(4, 2)), np.empty((6, 2)), 2)
+    lower, corner = blocks[0]
+    with pytest.raises(ValueError, match="Fortran contiguous"):
+        kernels.forward_blocks(((lower, np.ascontiguousarray(corner)),), rng.normal(size=(3, 2)), np.empty((3, 2)), 0)
+
+
+def test_gather_kernel_rejects_factors_that_are_not_square():
+    good = np.array([0], dtype=np.intp)
+    with pytest.raises(ValueError, match="must be square"):
+        kernels.gather_kernel(np.ones((4, 1)), np.ones((2, 2)), good, good, good, good)
+
+
+def test_lattice_kernel_rejects_indices_that_are_not_integers():
+    lattice = _lattice(np.random.default_rng(5))
+    with pytest.raises(TypeError, match="must be integers, not float64"):
+        lattice.kernel(np.array([0.5]), np.array([0]), np.array([0]), np.array([0]))
+    small = lattice.kernel(np.array([1], dtype=np.int32), np.array([2], dtype=np.uint8), [0, 3], [1, 1])
+    np.testing.assert_array_equal(small, lattice.kernel(np.array([1]), np.array([2]), np.array([0, 3]), np.array([1, 1])))
+
+
 def test_forward_blocks_on_a_model_equals_a_dense_solve():
     """Through LatticeGP: L^-1 K(X, P) for a model of three blocks, with and without an ancestor's memo."""
     rng = np.random.default_rng(3)

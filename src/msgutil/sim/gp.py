@@ -73,8 +73,13 @@ class Lattice:
 
 
 def _index(points) -> np.ndarray:
-    """points as a C-contiguous intp array (no copy when they already are one)."""
-    return np.ascontiguousarray(points, dtype=np.intp)
+    """Integer lattice indices as a C-contiguous intp array (no copy when they already are one)."""
+    index = np.ascontiguousarray(points)
+    if index.dtype == np.intp:
+        return index
+    if index.size and index.dtype.kind not in "iu":
+        raise TypeError(f"lattice indices must be integers, not {index.dtype}")
+    return index.astype(np.intp)
 
 
 def _solve_lower(corner: np.ndarray, b: np.ndarray, trans: int = 0) -> np.ndarray:

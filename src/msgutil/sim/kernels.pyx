@@ -32,6 +32,8 @@ def gather_kernel(const double[:, ::1] s2_ky, const double[:, ::1] kx,
     columns of the points a and b (checked against the lattice's bounds).
     """
     cdef Py_ssize_t na = rows_a.shape[0], nb = rows_b.shape[0], i, j, ra, ca
+    if s2_ky.shape[0] != s2_ky.shape[1] or kx.shape[0] != kx.shape[1]:
+        raise ValueError("gather_kernel: the kernel factors must be square")
     _check_indices(rows_a, s2_ky.shape[0], "rows")
     _check_indices(rows_b, s2_ky.shape[0], "rows")
     _check_indices(cols_a, kx.shape[0], "cols")
@@ -62,18 +64,22 @@ def forward_blocks(blocks, rhs, out, Py_ssize_t done):
     lower triangular, Fortran-contiguous) with s_b the block's first row; rhs: (n - done, m)
     K(X[done:], P); out: (n, m), whose first done rows already hold the solved rows (done
     is a block boundary). Per block: b - lower @ out[:s_b], the product by dgemm as numpy's
-    matmul computes it (by numpy itself where it is a matrix-vector product, m_b = 1 or
-    m = 1, which numpy computes by gemv); then corner^-1 of it by dtrtrs on a Fortran
+    matmul computes it (by numpy itself where its matmul does not call gemm: m_b = 1 or
+    m = 1, a gemv, and s_b = 1, a plain loop); then corner^-1 of it by dtrtrs on a Fortran
     copy, as scipy's wrapper makes.
     """
-    cdef double[:, ::1] r = rhs, o = out
+    cdef const double[:, ::1] r = rhs
+    cdef double[:, ::1] o = out
     cdef Py_ssize_t m = o.shape[1], start, stop, size, i, j
-    cdef double[:, ::1] lower, vector_product
-    cdef double[::1, :] corner
+    cdef const double[:, ::1] lower, vector_product
+    cdef const double[::1, :] corner
     cdef int n_p = <int>m, n_b, n_k, info = 0
     cdef double one = 1.0, zero = 0.0
     cdef char no = b'N', low = b'L'
     cdef bint by_numpy
+    if r.shape[1] != m or r.shape[0] != o.shape[0] - done or done < 0:
+        raise ValueError(f"forward_blocks: rhs {r.shape[0]} x {r.shape[1]} does not fit out "
+                         f"{o.shape[0]} x {m} below row {done}")
     if m == 0:
         return
     largest = max((len(c) for _, c in blocks), default=0)
@@ -82,12 +88,14 @@ def forward_blocks(blocks, rhs, out, Py_ssize_t done):
         lower, corner = block
         start, size = lower.shape[1], corner.shape[0]
         stop = start + size
+        if corner.shape[1] != size or lower.shape[0] != size or stop > o.shape[0]:
+            raise ValueError("forward_blocks: a block's shapes do not fit the factor")
+        if start < done < stop:
+            raise ValueError(f"forward_blocks: row {done} is inside the block of rows {start} to {stop}")
         if start < done:
             continue
-        if corner.shape[1] != size or lower.shape[0] != size or stop > o.shape[0] or stop - done > r.shape[0]:
-            raise ValueError("forward_blocks: a block's shapes do not fit the factor")
         n_b, n_k = <int>size, <int>start
-        by_numpy = start > 0 and (size == 1 or m == 1)
+        by_numpy = start > 0 and (size == 1 or m == 1 or start == 1)
         if by_numpy:
             vector_product = block[0] @ out[:start]
         with nogil:
