@@ -9,7 +9,7 @@ order, without Python's cost per call:
 - ``forward_blocks``: block forward substitution L^-1 K(X, P), each block one BLAS dgemm
   (the product ``lower @ solved``, as numpy's matmul calls it) and one LAPACK dtrtrs
   (as scipy.linalg.lapack.dtrtrs calls it), both through scipy's Cython interface;
-- ``kde_exponents``: -0.5 z z with z = (at - v) / h, elementwise;
+- ``kde_exponents``: -0.5 z z with z = (at - v) / h, elementwise.
 
 Arrays are float64 and C-contiguous unless a docstring says otherwise; index arrays
 are intp. The module is built by ``pip install`` (setup.py); nothing falls back to a
