@@ -5014,7 +5014,7 @@ estimands:
   width: 9.0117
   margin: 1.84
   seeds: 720
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: default
   kind: frontier
@@ -5022,7 +5022,7 @@ estimands:
   width: 11.5749
   margin: 1.84
   seeds: 1188
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: default
   kind: frontier
@@ -5038,7 +5038,7 @@ estimands:
   width: 2.114
   margin: 1.84
   seeds: 40
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: true
 - point: default
   kind: frontier
@@ -5046,7 +5046,7 @@ estimands:
   width: 4.5818
   margin: 1.84
   seeds: 187
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: default
   kind: frontier
@@ -5054,7 +5054,7 @@ estimands:
   width: 10.556
   margin: 1.84
   seeds: 988
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: default
   kind: frontier
@@ -5062,7 +5062,7 @@ estimands:
   width: 17.2633
   margin: 1.84
   seeds: 2641
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: default
   kind: frontier
@@ -5070,7 +5070,7 @@ estimands:
   width: 18.7187
   margin: 1.84
   seeds: 3105
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: default
   kind: frontier
@@ -5078,7 +5078,7 @@ estimands:
   width: 13.7505
   margin: 1.84
   seeds: 1676
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: default
   kind: frontier
@@ -5086,7 +5086,7 @@ estimands:
   width: 16.105
   margin: 1.84
   seeds: 2299
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: default
   kind: frontier
@@ -5110,7 +5110,7 @@ estimands:
   width: 3.5667
   margin: 1.84
   seeds: 113
-  first_stage_verdict: not below
+  first_stage_verdict: worse
   within_cap: true
 - point: default
   kind: frontier
@@ -5118,7 +5118,7 @@ estimands:
   width: 3.9998
   margin: 1.84
   seeds: 142
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: true
 - point: default
   kind: frontier
@@ -5158,7 +5158,7 @@ estimands:
   width: 3.295
   margin: 1.84
   seeds: 97
-  first_stage_verdict: not below
+  first_stage_verdict: worse
   within_cap: true
 - point: default
   kind: frontier
@@ -5166,7 +5166,7 @@ estimands:
   width: 3.6751
   margin: 1.84
   seeds: 120
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: true
 - point: default
   kind: frontier
@@ -5182,7 +5182,7 @@ estimands:
   width: 3.2496
   margin: 1.84
   seeds: 94
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: true
 - point: jasper_reservoir
   kind: frontier
@@ -5206,7 +5206,7 @@ estimands:
   width: 6.2628
   margin: 1.84
   seeds: 348
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: jasper_reservoir
   kind: frontier
@@ -5214,7 +5214,7 @@ estimands:
   width: 7.4048
   margin: 1.84
   seeds: 486
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: jasper_reservoir
   kind: frontier
@@ -5230,7 +5230,7 @@ estimands:
   width: 4.5494
   margin: 1.84
   seeds: 184
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: jasper_reservoir
   kind: frontier
@@ -5238,7 +5238,7 @@ estimands:
   width: 6.4235
   margin: 1.84
   seeds: 366
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: jasper_reservoir
   kind: frontier
@@ -5246,7 +5246,7 @@ estimands:
   width: 9.8451
   margin: 1.84
   seeds: 859
-  first_stage_verdict: below
+  first_stage_verdict: better
   within_cap: false
 - point: jasper_reservoir
   kind: frontier
@@ -5254,7 +5254,7 @@ estimands:
   width: 12.5469
   margin: 1.84
   seeds: 1395
-  first_stage_verdict: not below
+  first_stage_verdict: worse
   within_cap: false
 - point: jasper_reservoir
   kind: frontier
@@ -5262,7 +5262,7 @@ estimands:
   width: 14.5708
   margin: 1.84
   seeds: 1882
-  first_stage_verdict: below
+  first_stage_verdict: better
   within_cap: false
 - point: jasper_reservoir
   kind: frontier
@@ -5270,7 +5270,7 @@ estimands:
   width: 10.0912
   margin: 1.84
   seeds: 903
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: jasper_reservoir
   kind: frontier
@@ -5278,7 +5278,7 @@ estimands:
   width: 12.2313
   margin: 1.84
   seeds: 1326
-  first_stage_verdict: below
+  first_stage_verdict: better
   within_cap: false
 - point: jasper_reservoir
   kind: frontier
@@ -5382,7 +5382,7 @@ estimands:
   width: 3.7596
   margin: 1.84
   seeds: 126
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: true
 - point: team_matched
   kind: frontier
@@ -5390,7 +5390,7 @@ estimands:
   width: 30.7507
   margin: 1.84
   seeds: 8380
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5398,7 +5398,7 @@ estimands:
   width: 204.2288
   margin: 1.84
   seeds: 369590
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5406,7 +5406,7 @@ estimands:
   width: 163.2545
   margin: 1.84
   seeds: 236166
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5414,7 +5414,7 @@ estimands:
   width: 51.8557
   margin: 1.84
   seeds: 23828
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5422,7 +5422,7 @@ estimands:
   width: 124.9795
   margin: 1.84
   seeds: 138409
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5430,7 +5430,7 @@ estimands:
   width: 40.3107
   margin: 1.84
   seeds: 14399
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5438,7 +5438,7 @@ estimands:
   width: 73.6233
   margin: 1.84
   seeds: 48031
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5446,7 +5446,7 @@ estimands:
   width: 217.55
   margin: 1.84
   seeds: 419377
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5454,7 +5454,7 @@ estimands:
   width: 190.7543
   margin: 1.84
   seeds: 322430
-  first_stage_verdict: below
+  first_stage_verdict: better
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5462,7 +5462,7 @@ estimands:
   width: 78.8035
   margin: 1.84
   seeds: 55028
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5470,7 +5470,7 @@ estimands:
   width: 100.6195
   margin: 1.84
   seeds: 89712
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5486,7 +5486,7 @@ estimands:
   width: 28.9591
   margin: 1.84
   seeds: 7432
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5494,7 +5494,7 @@ estimands:
   width: 165.3902
   margin: 1.84
   seeds: 242385
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5502,7 +5502,7 @@ estimands:
   width: 152.9473
   margin: 1.84
   seeds: 207286
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5510,7 +5510,7 @@ estimands:
   width: 35.7638
   margin: 1.84
   seeds: 11334
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5518,7 +5518,7 @@ estimands:
   width: 93.5793
   margin: 1.84
   seeds: 77598
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5526,7 +5526,7 @@ estimands:
   width: 19.0857
   margin: 1.84
   seeds: 3228
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5534,7 +5534,7 @@ estimands:
   width: 37.6413
   margin: 1.84
   seeds: 12555
-  first_stage_verdict: below
+  first_stage_verdict: better
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5542,7 +5542,7 @@ estimands:
   width: 110.5283
   margin: 1.84
   seeds: 108252
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5550,7 +5550,7 @@ estimands:
   width: 111.9499
   margin: 1.84
   seeds: 111054
-  first_stage_verdict: below
+  first_stage_verdict: better
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5558,7 +5558,7 @@ estimands:
   width: 46.5142
   margin: 1.84
   seeds: 19172
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -5566,7 +5566,7 @@ estimands:
   width: 77.1959
   margin: 1.84
   seeds: 52805
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5574,7 +5574,7 @@ estimands:
   width: 3.4296
   margin: 1.84
   seeds: 105
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: true
 - point: gp_l40
   kind: frontier
@@ -5582,7 +5582,7 @@ estimands:
   width: 32.8491
   margin: 1.84
   seeds: 9562
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5590,7 +5590,7 @@ estimands:
   width: 237.1478
   margin: 1.84
   seeds: 498338
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5598,7 +5598,7 @@ estimands:
   width: 220.8967
   margin: 1.84
   seeds: 432379
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5606,7 +5606,7 @@ estimands:
   width: 26.0
   margin: 1.84
   seeds: 5991
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5614,7 +5614,7 @@ estimands:
   width: 147.6274
   margin: 1.84
   seeds: 193117
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5622,7 +5622,7 @@ estimands:
   width: 53.7355
   margin: 1.84
   seeds: 25587
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5630,7 +5630,7 @@ estimands:
   width: 95.4062
   margin: 1.84
   seeds: 80657
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5638,7 +5638,7 @@ estimands:
   width: 245.1468
   margin: 1.84
   seeds: 532523
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5646,7 +5646,7 @@ estimands:
   width: 237.7915
   margin: 1.84
   seeds: 501047
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5654,7 +5654,7 @@ estimands:
   width: 86.8533
   margin: 1.84
   seeds: 66844
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5662,7 +5662,7 @@ estimands:
   width: 193.2837
   margin: 1.84
   seeds: 331037
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5670,7 +5670,7 @@ estimands:
   width: 14.202
   margin: 1.84
   seeds: 1788
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5678,7 +5678,7 @@ estimands:
   width: 35.5129
   margin: 1.84
   seeds: 11176
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5686,7 +5686,7 @@ estimands:
   width: 112.2678
   margin: 1.84
   seeds: 111686
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5694,7 +5694,7 @@ estimands:
   width: 111.3548
   margin: 1.84
   seeds: 109877
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5702,7 +5702,7 @@ estimands:
   width: 29.5108
   margin: 1.84
   seeds: 7717
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5710,7 +5710,7 @@ estimands:
   width: 107.3589
   margin: 1.84
   seeds: 102132
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5718,7 +5718,7 @@ estimands:
   width: 19.1987
   margin: 1.84
   seeds: 3267
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5726,7 +5726,7 @@ estimands:
   width: 43.133
   margin: 1.84
   seeds: 16486
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5734,7 +5734,7 @@ estimands:
   width: 101.3007
   margin: 1.84
   seeds: 90931
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5742,7 +5742,7 @@ estimands:
   width: 100.7551
   margin: 1.84
   seeds: 89954
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5750,7 +5750,7 @@ estimands:
   width: 45.396
   margin: 1.84
   seeds: 18261
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -5758,5 +5758,5 @@ estimands:
   width: 93.3499
   margin: 1.84
   seeds: 77218
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false

@@ -515,7 +515,7 @@ estimands:
   width: 3.7596
   margin: 1.84
   seeds: 126
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: true
 - point: team_matched
   kind: frontier
@@ -523,7 +523,7 @@ estimands:
   width: 30.7507
   margin: 1.84
   seeds: 8380
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -531,7 +531,7 @@ estimands:
   width: 204.2288
   margin: 1.84
   seeds: 369590
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -539,7 +539,7 @@ estimands:
   width: 163.2545
   margin: 1.84
   seeds: 236166
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -547,7 +547,7 @@ estimands:
   width: 51.8557
   margin: 1.84
   seeds: 23828
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -555,7 +555,7 @@ estimands:
   width: 124.9795
   margin: 1.84
   seeds: 138409
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -563,7 +563,7 @@ estimands:
   width: 40.3107
   margin: 1.84
   seeds: 14399
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -571,7 +571,7 @@ estimands:
   width: 73.6233
   margin: 1.84
   seeds: 48031
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -579,7 +579,7 @@ estimands:
   width: 217.55
   margin: 1.84
   seeds: 419377
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -587,7 +587,7 @@ estimands:
   width: 190.7543
   margin: 1.84
   seeds: 322430
-  first_stage_verdict: below
+  first_stage_verdict: better
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -595,7 +595,7 @@ estimands:
   width: 78.8035
   margin: 1.84
   seeds: 55028
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -603,7 +603,7 @@ estimands:
   width: 100.6195
   margin: 1.84
   seeds: 89712
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -619,7 +619,7 @@ estimands:
   width: 28.9591
   margin: 1.84
   seeds: 7432
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -627,7 +627,7 @@ estimands:
   width: 165.3902
   margin: 1.84
   seeds: 242385
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -635,7 +635,7 @@ estimands:
   width: 152.9473
   margin: 1.84
   seeds: 207286
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -643,7 +643,7 @@ estimands:
   width: 35.7638
   margin: 1.84
   seeds: 11334
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -651,7 +651,7 @@ estimands:
   width: 93.5793
   margin: 1.84
   seeds: 77598
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -659,7 +659,7 @@ estimands:
   width: 19.0857
   margin: 1.84
   seeds: 3228
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -667,7 +667,7 @@ estimands:
   width: 37.6413
   margin: 1.84
   seeds: 12555
-  first_stage_verdict: below
+  first_stage_verdict: better
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -675,7 +675,7 @@ estimands:
   width: 110.5283
   margin: 1.84
   seeds: 108252
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -683,7 +683,7 @@ estimands:
   width: 111.9499
   margin: 1.84
   seeds: 111054
-  first_stage_verdict: below
+  first_stage_verdict: better
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -691,7 +691,7 @@ estimands:
   width: 46.5142
   margin: 1.84
   seeds: 19172
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
@@ -699,7 +699,7 @@ estimands:
   width: 77.1959
   margin: 1.84
   seeds: 52805
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -707,7 +707,7 @@ estimands:
   width: 3.4296
   margin: 1.84
   seeds: 105
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: true
 - point: gp_l40
   kind: frontier
@@ -715,7 +715,7 @@ estimands:
   width: 32.8491
   margin: 1.84
   seeds: 9562
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -723,7 +723,7 @@ estimands:
   width: 237.1478
   margin: 1.84
   seeds: 498338
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -731,7 +731,7 @@ estimands:
   width: 220.8967
   margin: 1.84
   seeds: 432379
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -739,7 +739,7 @@ estimands:
   width: 26.0
   margin: 1.84
   seeds: 5991
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -747,7 +747,7 @@ estimands:
   width: 147.6274
   margin: 1.84
   seeds: 193117
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -755,7 +755,7 @@ estimands:
   width: 53.7355
   margin: 1.84
   seeds: 25587
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -763,7 +763,7 @@ estimands:
   width: 95.4062
   margin: 1.84
   seeds: 80657
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -771,7 +771,7 @@ estimands:
   width: 245.1468
   margin: 1.84
   seeds: 532523
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -779,7 +779,7 @@ estimands:
   width: 237.7915
   margin: 1.84
   seeds: 501047
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -787,7 +787,7 @@ estimands:
   width: 86.8533
   margin: 1.84
   seeds: 66844
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -795,7 +795,7 @@ estimands:
   width: 193.2837
   margin: 1.84
   seeds: 331037
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -803,7 +803,7 @@ estimands:
   width: 14.202
   margin: 1.84
   seeds: 1788
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -811,7 +811,7 @@ estimands:
   width: 35.5129
   margin: 1.84
   seeds: 11176
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -819,7 +819,7 @@ estimands:
   width: 112.2678
   margin: 1.84
   seeds: 111686
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -827,7 +827,7 @@ estimands:
   width: 111.3548
   margin: 1.84
   seeds: 109877
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -835,7 +835,7 @@ estimands:
   width: 29.5108
   margin: 1.84
   seeds: 7717
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -843,7 +843,7 @@ estimands:
   width: 107.3589
   margin: 1.84
   seeds: 102132
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -851,7 +851,7 @@ estimands:
   width: 19.1987
   margin: 1.84
   seeds: 3267
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -859,7 +859,7 @@ estimands:
   width: 43.133
   margin: 1.84
   seeds: 16486
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -867,7 +867,7 @@ estimands:
   width: 101.3007
   margin: 1.84
   seeds: 90931
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -875,7 +875,7 @@ estimands:
   width: 100.7551
   margin: 1.84
   seeds: 89954
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -883,7 +883,7 @@ estimands:
   width: 45.396
   margin: 1.84
   seeds: 18261
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
@@ -891,7 +891,7 @@ estimands:
   width: 93.3499
   margin: 1.84
   seeds: 77218
-  first_stage_verdict: cannot be told
+  first_stage_verdict: undecided
   within_cap: false
 selected_points:
 - team_matched

@@ -141,9 +141,9 @@ def curve(method, loads, errors, half_width):
 def test_equal_load_comparison_interpolates_the_utility_at_the_controls_loads():
     utility = curve("reward", [10.0, 30.0], [20.0, 0.0], 1.0)  # error 10 at load 20
     cases = {  # control error at loads 20 and 40 (40 is outside reward's range and ignored)
-        controls.BELOW: [15.0, -50.0],
-        controls.NOT_BELOW: [5.0, 50.0],
-        controls.UNTOLD: [11.0, -50.0],
+        controls.BETTER: [15.0, -50.0],
+        controls.WORSE: [5.0, 50.0],
+        controls.UNDECIDED: [11.0, -50.0],
     }
     for statement, errors in cases.items():
         table = pd.concat([utility, curve("distance", [20.0, 40.0], errors, 1.0)])
@@ -161,16 +161,16 @@ def test_equal_load_equivalence_needs_every_gap_strictly_within_the_margin():
     when every gap lies strictly inside (-δ, δ), which takes precedence over CIs apart."""
     utility = curve("reward", [10.0, 30.0], [0.5, 0.5], 0.25)
     close = pd.concat([utility, curve("distance", [15.0, 25.0], [0.75, 0.25], 0.25)])  # gaps [-.25, .75], [-.75, .25]
-    assert controls.compare(close, "reward", "distance")["statement"] == controls.UNTOLD  # no margin
+    assert controls.compare(close, "reward", "distance")["statement"] == controls.UNDECIDED  # no margin
     assert controls.compare(close, "reward", "distance", margin=0.875)["statement"] == controls.EQUIVALENT
     at_margin = controls.compare(close, "reward", "distance", margin=0.75, n_seeds=30)
-    assert at_margin["statement"] == controls.UNTOLD and at_margin["largest_gap"] == 0.75  # a bound at δ is not within
+    assert at_margin["statement"] == controls.UNDECIDED and at_margin["largest_gap"] == 0.75  # a bound at δ is not within
     # seeds: every half-width of the gaps is 0.5 around centres +-0.25: the gaps exclude 0 once they shrink
     # below half (apart), and fit in +-0.75 once they shrink below 1 -> 30 / 1 + 1; the nearer route wins
     assert at_margin["seeds_needed"] == 31
     assert controls.compare(close, "reward", "distance", margin=0.5, n_seeds=30)["seeds_needed"] == 121
     apart = pd.concat([curve("reward", [10.0, 30.0], [0.0, 0.0], 0.125), curve("distance", [20.0], [0.5], 0.125)])
-    assert controls.compare(apart, "reward", "distance", margin=0.5)["statement"] == controls.BELOW  # gap [.25, .75]
+    assert controls.compare(apart, "reward", "distance", margin=0.5)["statement"] == controls.BETTER  # gap [.25, .75]
     assert controls.compare(apart, "reward", "distance", margin=1.0)["statement"] == controls.EQUIVALENT
     claim = controls.frontier_claims("p", controls.comparisons(apart, 1.0, 30)).iloc[0]
     assert (claim["verdict"], claim["bearing"], claim["margin"]) == ("negligible", "contradicts", 1.0)
@@ -187,7 +187,7 @@ def test_control_points_at_always_or_never_load_are_left_out():
     assert set(controls.frontier_claims("p", controls.comparisons(only_at_ends))["verdict"]) == {"not evaluable"}
     inside = pd.concat([endpoints, utility, curve("distance", [20.0, 40.0], [15.0, 0.0], 1.0)])
     row = controls.compare(inside, "reward", "distance")
-    assert row["n_loads"] == 1 and row["load_from"] == row["load_to"] == 20.0 and row["statement"] == controls.BELOW
+    assert row["n_loads"] == 1 and row["load_from"] == row["load_to"] == 20.0 and row["statement"] == controls.BETTER
 
 
 def test_frontier_claims_one_per_utility_method_and_reading_with_no_paper_value():
@@ -244,8 +244,8 @@ def test_the_environments_summary_counts_each_statement_and_names_the_told_ones(
                        curve("distance", [20.0, 40.0], [15.0, 0.0], 1.0)])
     lines = control_summary({"Here": {"frontier": table, "comparisons": controls.comparisons(table)},
                              "No frontier": {"frontier": None}})
-    assert lines == ["- Here: of 2 comparisons, 1 below, 1 with no common load; "
-                     "Reward below Distance-only (median of paired RMSE changes vs Always)."]
+    assert lines == ["- Here: of 2 comparisons, 1 better, 1 with no common load; "
+                     "Reward against Distance-only better (median of paired RMSE changes vs Always)."]
 
 
 def test_the_frontier_controls_root_holds_the_dense_control_settings():
@@ -299,7 +299,7 @@ def test_the_verdict_tables_say_better_equivalent_or_undecided_with_the_seeds():
     assert lines[0] == "| Point | Utility | Median RMSE change |"
     rows = {line.split(" | ")[1]: line.split(" | ")[2].rstrip(" |") for line in lines[2:]}
     assert rows["Reward"] == "better"  # 10 +- 1 against 15 +- 1 at load 20
-    assert rows["Action"] == "equivalent (±1.84 pp)"
+    assert rows["Action"] == "equivalent within ±1.84 pp"
     # gap 0 +- 6 shrinks within +-1.84 at more than 30 (6 / 1.84)^2 = 318.98 seeds
     assert rows["Ego-reward"] == f"undecided ({math.floor(30 * (6 / 1.84) ** 2) + 1} seeds)"
 

@@ -67,7 +67,7 @@ def comparisons(widths, margin=1.0):
     n = len(widths)
     return pd.DataFrame({"method": ["action"] * n, "control": [f"c{i}" for i in range(n)],
                          "error": "rmse_change_pct", "n_loads": [3] * (n - 1) + [0],
-                         "largest_width": widths, "margin": margin, "statement": "cannot be told"})
+                         "largest_width": widths, "margin": margin, "statement": "undecided"})
 
 
 def test_a_frontier_points_study_point_gets_at_least_its_frontiers_seeds():

@@ -123,9 +123,10 @@ CONTROLS_INTRO = (
     "\"Sent at U = T\"), a device of the frontier only. Equal load: the utility method's error and CI are interpolated "
     "linearly in load at each control point inside the utility method's load range "
     "(docs/interpretations.md, \"Controls\"). At each such load the gap is every difference both "
-    "95% CIs allow; *equivalent* means every gap lies within the margin ±δ "
-    "(`statistics.margins.rmse_pct`), *below* / *not below* that the CIs are apart with the "
-    "utility's error lower / higher.\n"
+    "95% CIs allow; *equivalent within ±δ* means every gap lies within the margin ±δ "
+    "(`statistics.margins.rmse_pct`), *better* / *worse* that the CIs are apart at some load with the "
+    "utility's error lower / higher and nowhere the other way, *undecided* that the CIs overlap at every "
+    "load (*mixed*: better at some loads and worse at others, also undecided).\n"
 )
 
 
@@ -133,15 +134,15 @@ CLAIMS_INTRO = ("Claims (no paper value; estimate: distance-only's error minus t
                 "its interval: the same mean of the CI gaps, not a 95% CI):")
 
 
-COUNTED_ORDER = (controls.BELOW, controls.NOT_BELOW, controls.EQUIVALENT, controls.MIXED, controls.UNTOLD,
+COUNTED_ORDER = (controls.BETTER, controls.WORSE, controls.EQUIVALENT, controls.MIXED, controls.UNDECIDED,
                  controls.NO_COMMON_LOAD)
 COUNTED = {controls.NO_COMMON_LOAD: "with no common load"}  # a statement as the summary counts it
 
 
 def control_summary(environments: dict) -> list[str]:
     """One line per environment with a frontier: how many utility x control x reading
-    comparisons fall under each statement (``controls.compare``; "cannot be told" counted
-    apart from those with no common load), naming those that are told."""
+    comparisons fall under each statement (``controls.compare``; "undecided" counted
+    apart from those with no common load), naming those that are decided other than equivalent."""
     lines = []
     for title, env in environments.items():
         if env["frontier"] is None:
@@ -149,10 +150,10 @@ def control_summary(environments: dict) -> list[str]:
         found = env["comparisons"]
         counts = found["statement"].value_counts()
         said = ", ".join(f"{counts[s]} {COUNTED.get(s, s)}" for s in COUNTED_ORDER if s in counts)
-        told = [f"{DISPLAY_NAMES.get(r.method, r.method)} {r.statement} "
-                f"{DISPLAY_NAMES.get(r.control, r.control)} ({controls.READINGS[r.error]})"
+        told = [f"{DISPLAY_NAMES.get(r.method, r.method)} against "
+                f"{DISPLAY_NAMES.get(r.control, r.control)} {r.statement} ({controls.READINGS[r.error]})"
                 for r in found.itertuples()
-                if r.statement not in (controls.UNTOLD, controls.EQUIVALENT, controls.NO_COMMON_LOAD)]
+                if r.statement not in (controls.UNDECIDED, controls.EQUIVALENT, controls.NO_COMMON_LOAD)]
         lines.append(f"- {title}: " + (f"of {len(found)} comparisons, {said}" if said else "no comparisons")
                      + (f"; {'; '.join(told)}." if told else "."))
     return lines
@@ -190,15 +191,14 @@ def _costliest_silence(environments: dict) -> tuple[str, dict] | None:
     return max(with_frontier, key=lambda item: never_cost(item[1]), default=None)
 
 
-VERDICT_WORDS = {controls.BELOW: "better", controls.NOT_BELOW: "worse", controls.MIXED: "undecided (mixed)",
-                 controls.UNTOLD: "undecided", controls.NO_COMMON_LOAD: "no common load"}
+VERDICT_WORDS = {controls.MIXED: "undecided (mixed)"}  # a statement as the verdict tables say it, else itself
 
 
 def _verdict_word(row) -> str:
     """A comparison's statement as the verdict tables say it, with the seeds an undecided one needs."""
     if row.statement == controls.EQUIVALENT:
-        return f"equivalent (±{row.margin:g} pp)"
-    word, seeds = VERDICT_WORDS[row.statement], row.seeds_needed
+        return f"equivalent within ±{row.margin:g} pp"
+    word, seeds = VERDICT_WORDS.get(row.statement, row.statement), row.seeds_needed
     if math.isnan(seeds):
         return word
     if math.isinf(seeds):

@@ -10,17 +10,17 @@ table's ``always`` / ``never`` rows: every message sent, or none) is left out: t
 method is that endpoint, cell for cell, and the comparison says nothing. At that load
 the utility method is
 
-- *below* the control where its interpolated upper bound is under the control's lower bound,
-- *above* where its interpolated lower bound is over the control's upper bound,
+- *better* than the control where its interpolated upper bound is under the control's lower bound,
+- *worse* where its interpolated lower bound is over the control's upper bound,
 - undecided otherwise (the CIs overlap).
 
 The gap at a load is the interval [control's lower bound minus the method's upper bound,
 control's upper bound minus the method's lower bound]: it holds every difference both CIs
 allow. The statement over the curve: *equivalent within ±δ* if the gap lies strictly within
-(-δ, δ) at every common load (δ: config ``statistics.margins.rmse_pct``); otherwise *below*
-if it is below somewhere and above nowhere, *not below* if it is above somewhere and below
-nowhere, *mixed* if both, *cannot be told* if the CIs overlap at every common load, and *no
-common load* if the curves share none. ``seeds_needed`` keeps every point's estimates and shrinks each CI as 1/√n
+(-δ, δ) at every common load (δ: config ``statistics.margins.rmse_pct``); otherwise *better*
+if it is better somewhere and worse nowhere, *worse* if it is worse somewhere and better
+nowhere, *mixed* if both (an undecided statement), *undecided* if the CIs overlap at every
+common load, and *no common load* if the curves share none. ``seeds_needed`` keeps every point's estimates and shrinks each CI as 1/√n
 (``msgutil.stats.margins``): the seeds at which the CIs would come apart at some load or
 every gap would fall within ±δ. ``error`` names the error column (one per RMSE reading,
 e.g. ``rmse_change_pct``); its CI columns are ``<stem>_ci_low``/``_ci_high`` for ``<stem>_pct``.
@@ -50,7 +50,7 @@ from msgutil.stats.frontier import ERROR_COLUMNS
 
 CONTROLS = ("distance", "random")
 ENDPOINTS = ("always", "never")
-BELOW, NOT_BELOW, MIXED, UNTOLD = "below", "not below", "mixed", "cannot be told"
+BETTER, WORSE, MIXED, UNDECIDED = "better", "worse", "mixed", "undecided"
 EQUIVALENT = "equivalent"
 NO_COMMON_LOAD = "no common load"
 # The RMSE readings of a frontier table (``frontier.ERROR_COLUMNS``): error column -> what it is.
@@ -62,8 +62,8 @@ READINGS = {
 }
 READING_NAMES = {column: name for name, (column, _, _) in ERROR_COLUMNS.items()}  # as claims.csv's reading
 CLAIM = "beats_distance_equal_load"
-VERDICT_OF = {BELOW: DIRECTION_HOLDS, NOT_BELOW: CONTRADICTED, EQUIVALENT: NEGLIGIBLE, MIXED: INCONCLUSIVE,
-              UNTOLD: INCONCLUSIVE, NO_COMMON_LOAD: NOT_EVALUABLE}
+VERDICT_OF = {BETTER: DIRECTION_HOLDS, WORSE: CONTRADICTED, EQUIVALENT: NEGLIGIBLE, MIXED: INCONCLUSIVE,
+              UNDECIDED: INCONCLUSIVE, NO_COMMON_LOAD: NOT_EVALUABLE}
 
 
 def ci_columns(error: str) -> tuple[str, str]:
@@ -102,17 +102,17 @@ def compare(table: pd.DataFrame, method: str, control: str, error: str = "rmse_c
     """``method`` against ``control`` at the control's loads (module docstring); without a
     ``margin`` nothing is equivalent, without ``n_seeds`` seeds_needed is NaN.
 
-    Returns {method, control, error, statement, n_loads, n_below, n_above, load_from, load_to,
+    Returns {method, control, error, statement, n_loads, n_better, n_worse, load_from, load_to,
     difference (mean over the common loads of control minus method error; > 0: the method's
     error is lower), difference_low / _high (the same of the gaps: control lower bound
     minus method upper bound, control upper bound minus method lower bound), largest_gap
     (the largest |bound| of a gap over the loads), largest_width (the widest gap, upper minus
-    lower bound, over the loads), margin, n_seeds, seeds_needed (statements mixed and cannot
-    be told only)}.
+    lower bound, over the loads), margin, n_seeds, seeds_needed (statements mixed and undecided
+    only)}.
     """
     low, high = ci_columns(error)
     mine, theirs = _curve(table, method), _curve(table, control)
-    out = {"method": method, "control": control, "error": error, "n_loads": 0, "n_below": 0, "n_above": 0,
+    out = {"method": method, "control": control, "error": error, "n_loads": 0, "n_better": 0, "n_worse": 0,
            "load_from": math.nan, "load_to": math.nan, "difference": math.nan,
            "difference_low": math.nan, "difference_high": math.nan, "largest_gap": math.nan,
            "largest_width": math.nan,
@@ -131,18 +131,18 @@ def compare(table: pd.DataFrame, method: str, control: str, error: str = "rmse_c
     gap, gap_low, gap_high = (commit(x, "pct") for x in (  # at the printed resolution, as the claims' CIs
         at[error].to_numpy(dtype=float) - value, at[low].to_numpy(dtype=float) - hi,
         at[high].to_numpy(dtype=float) - lo))
-    below, above = gap_low > 0, gap_high < 0
-    statement = {(True, False): BELOW, (False, True): NOT_BELOW, (True, True): MIXED}.get(
-        (bool(below.any()), bool(above.any())), UNTOLD)
+    better, worse = gap_low > 0, gap_high < 0
+    statement = {(True, False): BETTER, (False, True): WORSE, (True, True): MIXED}.get(
+        (bool(better.any()), bool(worse.any())), UNDECIDED)
     if margin is not None and all(mg.within(a, b, margin) for a, b in zip(gap_low, gap_high)):
         statement = EQUIVALENT
     seeds = math.nan
-    if statement in (MIXED, UNTOLD) and n_seeds is not None:  # a mixed curve decides only by equivalence
-        apart = float(np.max(mg.scale_excluding_zero(gap, gap_low, gap_high))) if statement == UNTOLD else 0.0
+    if statement in (MIXED, UNDECIDED) and n_seeds is not None:  # a mixed curve decides only by equivalence
+        apart = float(np.max(mg.scale_excluding_zero(gap, gap_low, gap_high))) if statement == UNDECIDED else 0.0
         inside = float(np.min(mg.scale_within(gap, gap_low, gap_high, margin))) if margin is not None else 0.0
         seeds = mg.seeds_for_scale(n_seeds, max(apart, inside))
     return out | {
-        "n_loads": int(len(x)), "n_below": int(below.sum()), "n_above": int(above.sum()),
+        "n_loads": int(len(x)), "n_better": int(better.sum()), "n_worse": int(worse.sum()),
         "load_from": float(x.min()), "load_to": float(x.max()),
         "difference": float(np.mean(gap)), "difference_low": float(np.mean(gap_low)),
         "difference_high": float(np.mean(gap_high)),
@@ -184,13 +184,13 @@ def statement_text(row: dict, max_load: float) -> str:
     said = {
         EQUIVALENT: f"**equivalent within ±{row['margin']:g} pp**: {loads}, every difference both 95% CIs "
                     f"allow is smaller than {row['margin']:g} pp (at most {row['largest_gap']:.2f})",
-        BELOW: f"**{m}'s error is lower**: the 95% CIs are apart at {row['n_below']} of {n} common loads, "
-               f"with {m} below, and nowhere with {m} above ({loads})",
-        NOT_BELOW: f"**{m}'s error is higher**: the 95% CIs are apart at {row['n_above']} of {n} common loads, "
-                   f"with {m} above, and nowhere with {m} below ({loads})",
-        MIXED: f"**mixed**: {m}'s error is lower at {row['n_below']} and higher at {row['n_above']} of {n} common "
-               f"loads ({loads})",
-        UNTOLD: f"**cannot be told apart**: the 95% CIs overlap {loads}",
+        BETTER: f"**better**: the 95% CIs are apart at {row['n_better']} of {n} common loads, "
+                f"with {m}'s error lower, and nowhere with it higher ({loads})",
+        WORSE: f"**worse**: the 95% CIs are apart at {row['n_worse']} of {n} common loads, "
+               f"with {m}'s error higher, and nowhere with it lower ({loads})",
+        MIXED: f"**undecided (mixed)**: {m}'s error is lower at {row['n_better']} and higher at {row['n_worse']} "
+               f"of {n} common loads ({loads})",
+        UNDECIDED: f"**undecided**: the 95% CIs overlap {loads}",
     }[row["statement"]]
     average = (f"on average {c}'s error is {abs(row['difference']):.2f} pp "
                f"{'higher' if row['difference'] > 0 else 'lower'} than {m}'s"
@@ -211,8 +211,8 @@ def frontier_claims(point: str, found: pd.DataFrame) -> pd.DataFrame:
     """The claim "beats distance-only at equal load" of every utility method, per RMSE reading,
     from a ``comparisons`` frame (claims.csv's ``COLUMNS``; no paper value; claim ids with
     claims.py's reading suffixes). Verdict: direction holds where the method's error is
-    lower (below), contradicted where higher (not below), negligible where equivalent within
-    ± its margin, inconclusive where mixed or untold, not evaluable without a common load.
+    lower (better), contradicted where higher (worse), negligible where equivalent within
+    ± its margin, inconclusive where mixed or undecided, not evaluable without a common load.
     estimate / ci_low / ci_high are ``compare``'s difference / difference_low /
     difference_high (pp; the interval is a mean of CI gaps, wider than a 95% CI of the
     difference)."""
