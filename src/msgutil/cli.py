@@ -112,6 +112,29 @@ def plan_seeds(args) -> int:
     return 0
 
 
+def findings(args) -> int:
+    """Write the README's findings (``msgutil.reports.findings``) from the committed results,
+    or with --check report whether the README already holds them."""
+    from msgutil.reports.findings import block_of, replace_block  # noqa: PLC0415
+    from msgutil.stages import outputs  # noqa: PLC0415
+
+    text = outputs.findings(config_mod.load(*(args.config or [DEFAULT_CONFIG])))
+    readme = Path(args.readme)
+    old = readme.read_text()
+    try:
+        new = replace_block(old, text)
+    except ValueError as err:
+        raise SystemExit(f"error: {readme}: {err}") from None
+    if args.check:
+        if block_of(old) != text:
+            print(f"{readme}: the findings differ from the committed results; run `msgutil findings`")
+            return 1
+        return 0
+    readme.write_text(new)
+    print(f"wrote the findings of {readme}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="msgutil", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -136,6 +159,12 @@ def build_parser() -> argparse.ArgumentParser:
                       help="run the plan at these study points only (the others keep study.seeds)")
     plan.add_argument("--out", default="config/second_stage.yaml")
     plan.set_defaults(func=plan_seeds)
+
+    found = sub.add_parser("findings", help="write the README's findings from the committed results")
+    found.add_argument("--config", action="append", help=f"config YAML, repeatable (default {DEFAULT_CONFIG})")
+    found.add_argument("--readme", default="README.md")
+    found.add_argument("--check", action="store_true", help="exit 1 if the README's findings are not current")
+    found.set_defaults(func=findings)
 
     bench = sub.add_parser("bench", help="time the simulator; writes results/bench/bench.json and a summary")
     bench_mod.add_arguments(bench)

@@ -6,6 +6,7 @@ output paths) that a Snakemake script calls (see ``msgutil.stages.calibration`` 
 from __future__ import annotations
 
 import os
+import re
 from pathlib import Path
 
 from msgutil.jobs import lazy_import
@@ -18,6 +19,7 @@ lazy_import(
     "msgutil.reports.environments",
     "msgutil.reports.replication",
     "msgutil.reports.study",
+    "msgutil.reports.findings",
     "msgutil.stats.claims",
     "msgutil.stats.inference",
     "msgutil.stats.frontier",
@@ -28,7 +30,8 @@ import pandas as pd
 
 from msgutil.stats import analysis, claims, controls as control_stats, frontier, inference, second_stage
 from msgutil.experiment import cells as experiment
-from msgutil.reports import environments as environments_report, plots, replication as report, study as study_report
+from msgutil.reports import environments as environments_report, findings as findings_report, plots
+from msgutil.reports import replication as report, study as study_report
 from msgutil.config import MATCHED, TEAM_MATCHED
 from msgutil.data.field import Field
 from msgutil.files import atomic_path, read_json, read_yaml, write_text
@@ -267,3 +270,19 @@ def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs:
         found = {env["point"]: env["comparisons"] for env in envs.values() if env["comparisons"] is not None}
         stage = study_report.second_stage_lines(plan, second_stage.changed_verdicts(plan, {}, found), "frontier")
     write_text(out_md, environments_report.environments_markdown(envs, read_yaml(reported_yaml), max_load, stage))
+
+
+def findings(config: dict, reported_yaml="paper/reported.yaml") -> str:
+    """The README's findings (``msgutil.reports.findings``) from the committed results of
+    ``config``: the study's claims and frontier comparisons, the default run's Table I,
+    handshake test and fitted GP length scale (from its replication report)."""
+    out, study_dir = Path(config["output"]["dir"]), Path(config["study"]["dir"])
+    fitted = re.search(r'"length_scale_m": ([0-9.eE+-]+)', (out / "replication.md").read_text())
+    if fitted is None:
+        raise ValueError(f"{out / 'replication.md'}: no fitted GP length scale (length_scale_m)")
+    comparisons = {p: pd.read_csv(study_dir / p / "stats" / "frontier_comparisons.csv")
+                   for p in config["frontier"]["points"]}
+    return findings_report.findings_markdown(
+        pd.read_csv(study_dir / "claims.csv"), pd.read_csv(out / "tables" / "comms.csv"),
+        read_json(out / "stats" / "handshake_wilcoxon.json"), read_yaml(reported_yaml),
+        comparisons, float(fitted.group(1)))

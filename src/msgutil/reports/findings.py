@@ -1,0 +1,154 @@
+"""The README's findings, written from the committed results so that no number is copied by hand.
+
+``findings_markdown`` turns the study's claims (results/study/claims.csv, one row per point x
+claim), the default Table I (results/tables/comms.csv), the handshake test, the paper's
+numbers (paper/reported.yaml) and the frontier comparisons ({point: frontier_comparisons.csv})
+into Markdown; ``replace_block`` puts it between the README's markers (``msgutil findings``).
+"""
+
+from __future__ import annotations
+
+import re
+
+import pandas as pd
+
+START = "<!-- findings: written by `msgutil findings` from the committed results; do not edit by hand -->"
+END = "<!-- /findings -->"
+PAPER_READINGS = ("median", "mean")  # Table I's reading and the mean reading (claims.csv's ``reading``)
+
+
+def _pct(x: float) -> str:
+    """A percentage as the findings print it: 3 significant digits, no trailing zeros."""
+    return f"{x:.3g}"
+
+
+def _range(values: pd.Series) -> str:
+    return f"{values.min():,.0f} to {values.max():,.0f}"
+
+
+def _claim(claims: pd.DataFrame, claim: str) -> pd.DataFrame:
+    return claims[claims["claim"] == claim]
+
+
+def _count(rows: pd.DataFrame, column: str, value: str) -> int:
+    return int((rows[column] == value).sum())
+
+
+def _names(rows: pd.DataFrame) -> str:
+    """'at `a`, `b`' for the rows' points, 'nowhere' without any."""
+    return "at " + ", ".join(f"`{p}`" for p in rows["point"]) if len(rows) else "nowhere"
+
+
+def _verdicts(claims: pd.DataFrame) -> str:
+    margin = {c: _claim(claims, c)["margin"].iloc[0] for c in ("action_rmse", "action_load")}
+    paper = claims[claims["reading"].isna() | claims["reading"].isin(PAPER_READINGS)]
+    paper = paper[paper["verdict"] != "matched by construction"]
+    undecided = _count(paper, "verdict", "inconclusive")
+    return (
+        f"Each claim is judged at {claims['point'].nunique()} study points from its 95% confidence interval "
+        "(CI) over seeds: *reproduced* (the CI holds the paper's value), *direction holds*, *negligible* "
+        f"(the CI lies within ±δ, a margin of {margin['action_rmse']:g} pp, percentage points, of RMSE change "
+        f"and {margin['action_load']:g} pp of load), *contradicted* or *inconclusive*. An RMSE change is "
+        "read as Table I reads it (the median of the seeds' paired changes against Always) and as the "
+        f"change of the mean RMSE (*the mean reading*). Of the {len(paper)} verdicts under these readings, "
+        f"{undecided} ({100 * undecided / len(paper):.1f}%) are inconclusive, each with the seeds that would "
+        "decide it.")
+
+
+def _table_one(table: pd.DataFrame, reported: dict) -> str:
+    rows, paper = table.set_index("method"), reported["table_one"]
+    always, action, never = rows.loc["Always"], rows.loc["Action"], rows.loc["Never"]
+    return (
+        f"**Table I at the paper's 5 seeds.** Always delivers {always['successful_mean']:.1f} of its "
+        f"{always['attempted_mean']:.0f} messages (paper {paper['Always']['successful_mean']:g}). Action "
+        f"attempts {action['attempted_mean']:.1f}, a median cut of {_pct(action['attempted_median_decrease_pct'])}% "
+        f"(paper {paper['Action']['attempted_median_decrease_pct']:g}%). Never's median RMSE rises "
+        f"{_pct(never['rmse_median_increase_pct'])}% (paper {paper['Never']['rmse_median_increase_pct']:g}%).")
+
+
+def _action(claims: pd.DataFrame) -> str:
+    median, mean = _claim(claims, "action_rmse"), _claim(claims, "action_rmse_mean")
+    zero = int(((median["estimate"] == 0) & (median["ci_low"] == 0) & (median["ci_high"] == 0)).sum())
+    open_ = mean[mean["verdict"] == "inconclusive"]
+    load = _claim(claims, "action_load")
+    paper_cut = load["paper_value"].iloc[0]
+    held = load[load["verdict"] == "direction holds"]
+    above = held[held["estimate"] > paper_cut]
+    return (
+        f"**Action does not worsen the error: supported.** Its median RMSE change is 0 [0, 0] at {zero} of "
+        f"{len(median)} points; its mean-RMSE change is negligible at {_count(mean, 'verdict', 'negligible')} "
+        f"and inconclusive at {len(open_)} ({_range(open_['seeds_needed'])} seeds would decide).\n\n"
+        f"**Action cuts the load by about {paper_cut:g}%: contradicted** (reproduced at "
+        f"{_count(load, 'verdict', 'reproduced')} points). The cut is real at {len(held)} "
+        f"({_pct(held['estimate'].min())} to {_pct(held['estimate'].max())}%; above {paper_cut:g}% only "
+        f"{_names(above)}), negligible at {_count(load, 'verdict', 'negligible')}, inconclusive "
+        f"{_names(load[load['verdict'] == 'inconclusive'])}.")
+
+
+def _never(claims: pd.DataFrame, length_scale_m: float) -> str:
+    largest, largest_mean = _claim(claims, "never_rmse_largest"), _claim(claims, "never_rmse_largest_mean")
+    reward = _claim(claims, "reward_tradeoff_load")
+    at = claims.set_index(["point", "claim"])
+
+    def ci(point):
+        r = at.loc[(point, "never_rmse")]
+        return f"+{r['estimate']:.2g}% [{r['ci_low']:.2g}, {r['ci_high']:.2g}]"
+    return (
+        f"**Reward cuts the load most: contradicted** at {_count(reward, 'verdict', 'contradicted')} points. "
+        f"**Never has the largest error increase: supported** at {_count(largest, 'bearing', 'supports')} "
+        f"(inconclusive at {_count(largest, 'verdict', 'inconclusive')}) and at "
+        f"{_count(largest_mean, 'bearing', 'supports')} under the mean reading. The GP's length scale ℓ "
+        f"sets its size: {ci('default')} (median) at the default's fitted ℓ = {length_scale_m:.2f} m, "
+        f"{ci('gp_l40')} with ℓ held at 40 m ({at.loc[('gp_l40', 'never_rmse'), 'n_seeds']:.0f} seeds), "
+        "where the paper's value is reproduced.")
+
+
+def _handshake(claims: pd.DataFrame, wilcoxon: dict) -> str:
+    rows = _claim(claims, "handshake")
+    open_ = rows[rows["verdict"] == "inconclusive"]
+    return (
+        "**The oracle handshake lowers the error: contradicted.** Its RMSE change lies within "
+        f"±{rows['margin'].iloc[0]:g} (field units) at {_count(rows, 'verdict', 'negligible')} points and is "
+        f"inconclusive at {len(open_)} ({int((open_['seeds_needed'] > 1000).sum())} of them would need more "
+        f"than 1,000 seeds). The paper's own Wilcoxon test at 5 seeds gives p = {wilcoxon['wilcox']['p']:.2g}.")
+
+
+def _controls(comparisons: dict[str, pd.DataFrame]) -> str:
+    found = pd.concat([f.assign(point=p) for p, f in comparisons.items()], ignore_index=True)
+    counts = found.groupby(["control", "statement"]).size()
+
+    def said(control):
+        c = counts.get(control, pd.Series(dtype=int))
+        return ", ".join(f"{n} {s}" for s, n in c.items())
+    seeds = {p: int(f["n_seeds"].iloc[0]) for p, f in comparisons.items()}
+    more = [f"`{p}` ({n})" for p, n in seeds.items() if n > min(seeds.values())]
+    return (
+        "**Does a utility beat a cheap rule at the same load?** Two controls not in the paper: distance-only "
+        "(send when teammates are believed near) and random (send with probability p). On the load-accuracy "
+        f"frontier at {len(comparisons)} points, the utilities' comparisons per RMSE reading against "
+        f"distance-only are {said('distance')}; against random {said('random')}. Seeds: "
+        f"{', '.join(more)}, elsewhere {min(seeds.values())}.")
+
+
+def findings_markdown(claims: pd.DataFrame, table: pd.DataFrame, wilcoxon: dict, reported: dict,
+                      comparisons: dict[str, pd.DataFrame], length_scale_m: float) -> str:
+    """The findings (Markdown paragraphs) from the study's claims, Table I, the handshake test,
+    the paper's numbers, {frontier point: comparisons} and the default fitted GP length scale."""
+    parts = [_verdicts(claims), _table_one(table, reported), _action(claims), _never(claims, length_scale_m),
+             _handshake(claims, wilcoxon), _controls(comparisons)]
+    return "\n\n".join(parts) + "\n"
+
+
+def replace_block(text: str, block: str) -> str:
+    """``text`` with everything between START and END replaced by ``block``; ValueError when the
+    markers are missing."""
+    pattern = re.compile(re.escape(START) + r"\n.*?" + re.escape(END), re.S)
+    if not pattern.search(text):
+        raise ValueError(f"the markers {START!r} ... {END!r} are missing")
+    return pattern.sub(lambda _: f"{START}\n{block}{END}", text, count=1)
+
+
+def block_of(text: str) -> str:
+    """What sits between START and END in ``text`` ('' without the markers)."""
+    found = re.search(re.escape(START) + r"\n(.*?)" + re.escape(END), text, re.S)
+    return found.group(1) if found else ""
