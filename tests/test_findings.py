@@ -1,7 +1,10 @@
-"""The README's findings are written from the committed results: none can drift by hand."""
+"""The numbers of README.md and docs/results.md are written from the committed results: none can
+drift by hand."""
 
+import io
 import math
 import shutil
+import subprocess
 from pathlib import Path
 
 import pandas as pd
@@ -9,7 +12,7 @@ import pytest
 
 from msgutil import cli, config
 from msgutil.files import read_yaml
-from msgutil.reports import findings
+from msgutil.reports import findings, results_doc
 from msgutil.stages import outputs
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -21,22 +24,30 @@ def at_root(monkeypatch):
     return config.load(config.DEFAULT_CONFIG)
 
 
-def test_the_readme_findings_are_what_the_committed_results_give(at_root):
-    written = findings.block_of((ROOT / "README.md").read_text())
-    assert written, "README.md has no findings markers"
-    assert written == outputs.findings(at_root), "README.md's findings drifted: run `msgutil findings`"
+def test_the_generated_blocks_are_what_the_committed_results_give(at_root):
+    for doc, blocks in outputs.findings(at_root).items():
+        text = (ROOT / doc).read_text()
+        for name, block in blocks.items():
+            assert findings.block_of(text, name), f"{doc} has no block {name}"
+            assert findings.block_of(text, name) == block, f"{doc}'s {name} drifted: run `msgutil findings`"
 
 
-def test_a_mutated_number_in_the_readme_fails_the_check(at_root, tmp_path):
+def test_a_mutated_number_fails_the_check(at_root, tmp_path):
+    for doc in ("README.md", "docs/results.md"):
+        (tmp_path / doc).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy(ROOT / doc, tmp_path / doc)
+    check = ["findings", "--check", "--root", str(tmp_path)]
+    assert cli.main(check) == 0
     readme = tmp_path / "README.md"
-    shutil.copy(ROOT / "README.md", readme)
-    assert cli.main(["findings", "--check", "--readme", str(readme)]) == 0
     text = readme.read_text()
     assert "62 (15.5%)" in text  # the inconclusive count, as the committed claims give it
     readme.write_text(text.replace("62 (15.5%)", "60 (15%)"))
-    assert cli.main(["findings", "--check", "--readme", str(readme)]) == 1
-    assert cli.main(["findings", "--readme", str(readme)]) == 0  # rewriting restores it
+    assert cli.main(check) == 1
+    assert cli.main(["findings", "--root", str(tmp_path)]) == 0  # rewriting restores it
     assert readme.read_text() == text
+    results = tmp_path / "docs" / "results.md"
+    results.write_text(results.read_text().replace("| `gp_l40` | 105 |", "| `gp_l40` | 30 |"))
+    assert cli.main(check) == 1
 
 
 def test_a_changed_result_changes_the_findings(at_root):
@@ -45,10 +56,10 @@ def test_a_changed_result_changes_the_findings(at_root):
             {p: pd.read_csv(f"results/study/{p}/stats/frontier_comparisons.csv")
              for p in at_root["frontier"]["points"]}, 3.0)
     before = findings.findings_markdown(claims, *args)
-    paper = claims[claims["reading"].isna() | claims["reading"].isin(findings.PAPER_READINGS)]
-    paper = paper[paper["verdict"] != "matched by construction"]
+    paper = findings.paper_metric(claims)
     n, open_ = len(paper), int((paper["verdict"] == "inconclusive").sum())
     assert f"Of the {n} verdicts under these readings, {open_} ({100 * open_ / n:.1f}%)" in before
+    assert f"{n} verdicts on the paper's error metric; {open_} are inconclusive" in results_doc.study_table(claims)
     flipped = claims.copy()
     flipped.loc[flipped.index[(flipped["claim"] == "action_rmse_mean") & (flipped["verdict"] == "negligible")][0],
                 ["verdict", "seeds_needed"]] = ["inconclusive", 5000.0]
@@ -94,7 +105,49 @@ def test_the_findings_count_as_a_hand_count_of_a_small_study():
 
 def test_the_markers_are_required():
     with pytest.raises(ValueError, match="markers"):
-        findings.replace_block("no markers here", "x\n")
-    text = f"a\n{findings.START}\nold\n{findings.END}\nb"
-    assert findings.replace_block(text, "new\n") == f"a\n{findings.START}\nnew\n{findings.END}\nb"
-    assert findings.block_of(findings.replace_block(text, "new\n")) == "new\n"
+        findings.replace_block("no markers here", "x", "y\n")
+    text = f"a\n{findings.start('x')}\nold\n{findings.end('x')}\nb"
+    assert findings.replace_block(text, "x", "new\n") == f"a\n{findings.start('x')}\nnew\n{findings.end('x')}\nb"
+    assert findings.block_of(findings.replace_block(text, "x", "new\n"), "x") == "new\n"
+    assert findings.block_of(text, "other") == ""
+
+
+def test_a_bound_exactly_on_zero_or_the_margin_is_counted_as_deciding():
+    base = {"point": "p", "claim": "c", "paper_value": math.nan, "side": 1, "strict": True, "margin": 1.84,
+            "estimate": 1.0}
+    rows = pd.DataFrame([
+        base | {"ci_low": 0.0, "ci_high": 3.0, "verdict": "inconclusive"},       # 0 reached: nudged up, it holds
+        base | {"ci_low": 0.5, "ci_high": 1.84, "verdict": "direction holds"},   # on δ: nudged in, negligible
+        base | {"ci_low": 0.5, "ci_high": 3.0, "verdict": "direction holds"},    # no bound on 0 or δ
+        base | {"ci_low": 0.0, "ci_high": 0.0, "estimate": 0.0, "verdict": "negligible"},  # [0, 0] stays negligible
+    ])
+    assert list(results_doc.hinging(rows).index) == [0, 1]
+
+
+def _git(*args):
+    return subprocess.run(["git", "-C", str(ROOT), *args], capture_output=True, text=True)
+
+
+FIRST_STAGE = "fa5f050"  # the commit of the 18 first-stage points' claims (2026-12-14)
+MARGINS = "303ba2e"      # the commit of statistics.margins (2026-12-19)
+
+
+def test_the_margins_history_is_the_repository_history():
+    """docs/results.md's dates and counts of what was public when δ was fixed, from git."""
+    if _git("cat-file", "-e", f"{FIRST_STAGE}^{{commit}}").returncode or _git("cat-file", "-e", MARGINS).returncode:
+        pytest.skip("the repository's history is not here (a shallow clone or an sdist)")
+    date = {c: _git("log", "-1", "--format=%ad", "--date=short", c).stdout.strip() for c in (FIRST_STAGE, MARGINS)}
+    assert "  margins:" in _git("show", f"{MARGINS}:config/config.yaml").stdout
+    assert "  margins:" not in _git("show", f"{MARGINS}^:config/config.yaml").stdout
+    old = pd.read_csv(io.StringIO(_git("show", f"{FIRST_STAGE}:results/study/claims.csv").stdout))
+    now = pd.read_csv(ROOT / "results" / "study" / "claims.csv")
+    both = now.merge(old[["point", "claim", "estimate", "ci_low", "ci_high"]], on=["point", "claim"],
+                     suffixes=("", "_old"))
+    same = both[(both["estimate"] == both["estimate_old"]) & (both["ci_low"] == both["ci_low_old"])
+                & (both["ci_high"] == both["ci_high_old"])]
+    text = " ".join((ROOT / "docs" / "results.md").read_text().split())
+    assert f"**committed on {date[MARGINS]}**" in text
+    assert (f"the {old['point'].nunique()} first-stage points' claims on the paper's metric with 30 seeds "
+            f"(committed {date[FIRST_STAGE]}): {len(old)} rows of claims.csv, of which {len(same)} rows of "
+            f"today's {len(now)} still carry the same estimate and CI, and "
+            f"{int((same['verdict'] == 'negligible').sum())} of those are now *negligible*") in text

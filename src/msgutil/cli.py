@@ -113,25 +113,27 @@ def plan_seeds(args) -> int:
 
 
 def findings(args) -> int:
-    """Write the README's findings (``msgutil.reports.findings``) from the committed results,
-    or with --check report whether the README already holds them."""
+    """Write the generated blocks of README.md and docs/results.md from the committed results
+    (``msgutil.stages.outputs.findings``), or with --check report whether they are current."""
     from msgutil.reports.findings import block_of, replace_block  # noqa: PLC0415
     from msgutil.stages import outputs  # noqa: PLC0415
 
-    text = outputs.findings(config_mod.load(*(args.config or [DEFAULT_CONFIG])))
-    readme = Path(args.readme)
-    old = readme.read_text()
-    try:
-        new = replace_block(old, text)
-    except ValueError as err:
-        raise SystemExit(f"error: {readme}: {err}") from None
-    if args.check:
-        if block_of(old) != text:
-            print(f"{readme}: the findings differ from the committed results; run `msgutil findings`")
-            return 1
-        return 0
-    readme.write_text(new)
-    print(f"wrote the findings of {readme}")
+    stale = []
+    for doc, blocks in outputs.findings(config_mod.load(*(args.config or [DEFAULT_CONFIG]))).items():
+        path = Path(args.root) / doc
+        text = path.read_text()
+        stale += [f"{doc}: {name}" for name, block in blocks.items() if block_of(text, name) != block]
+        try:
+            for name, block in blocks.items():
+                text = replace_block(text, name, block)
+        except ValueError as err:
+            raise SystemExit(f"error: {path}: {err}") from None
+        if not args.check:
+            path.write_text(text)
+    if args.check and stale:
+        print("not what the committed results give (run `msgutil findings`): " + "; ".join(stale))
+        return 1
+    print("the generated blocks are current" if args.check else "wrote the generated blocks")
     return 0
 
 
@@ -160,10 +162,10 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--out", default="config/second_stage.yaml")
     plan.set_defaults(func=plan_seeds)
 
-    found = sub.add_parser("findings", help="write the README's findings from the committed results")
+    found = sub.add_parser("findings", help="write the numbers of README.md and docs/results.md from the committed results")
     found.add_argument("--config", action="append", help=f"config YAML, repeatable (default {DEFAULT_CONFIG})")
-    found.add_argument("--readme", default="README.md")
-    found.add_argument("--check", action="store_true", help="exit 1 if the README's findings are not current")
+    found.add_argument("--root", default=".", help="the directory of README.md and docs/ (default: .)")
+    found.add_argument("--check", action="store_true", help="exit 1 if a generated block is not current")
     found.set_defaults(func=findings)
 
     bench = sub.add_parser("bench", help="time the simulator; writes results/bench/bench.json and a summary")

@@ -3,7 +3,9 @@
 ``findings_markdown`` turns the study's claims (results/study/claims.csv, one row per point x
 claim), the default Table I (results/tables/comms.csv), the handshake test, the paper's
 numbers (paper/reported.yaml) and the frontier comparisons ({point: frontier_comparisons.csv})
-into Markdown; ``replace_block`` puts it between the README's markers (``msgutil findings``).
+into Markdown. A document holds such generated blocks between named markers (``start``,
+``end``); ``replace_block`` rewrites one (``msgutil findings``; docs/results.md's blocks come
+from ``msgutil.reports.results_doc``).
 """
 
 from __future__ import annotations
@@ -12,9 +14,23 @@ import re
 
 import pandas as pd
 
-START = "<!-- findings: written by `msgutil findings` from the committed results; do not edit by hand -->"
-END = "<!-- /findings -->"
 PAPER_READINGS = ("median", "mean")  # Table I's reading and the mean reading (claims.csv's ``reading``)
+
+
+def start(name: str) -> str:
+    """The marker that opens the generated block ``name``."""
+    return f"<!-- {name}: written by `msgutil findings` from the committed results; do not edit by hand -->"
+
+
+def end(name: str) -> str:
+    """The marker that closes the generated block ``name``."""
+    return f"<!-- /{name} -->"
+
+
+def paper_metric(claims: pd.DataFrame) -> pd.DataFrame:
+    """The judged claims on the paper's quantile RMSE (no field reading), matched ones left out."""
+    rows = claims[claims["reading"].isna() | claims["reading"].isin(PAPER_READINGS)]
+    return rows[rows["verdict"] != "matched by construction"]
 
 
 def _pct(x: float) -> str:
@@ -41,8 +57,7 @@ def _names(rows: pd.DataFrame) -> str:
 
 def _verdicts(claims: pd.DataFrame) -> str:
     margin = {c: _claim(claims, c)["margin"].iloc[0] for c in ("action_rmse", "action_load")}
-    paper = claims[claims["reading"].isna() | claims["reading"].isin(PAPER_READINGS)]
-    paper = paper[paper["verdict"] != "matched by construction"]
+    paper = paper_metric(claims)
     undecided = _count(paper, "verdict", "inconclusive")
     return (
         f"Each claim is judged at {claims['point'].nunique()} study points from its 95% confidence interval "
@@ -139,16 +154,19 @@ def findings_markdown(claims: pd.DataFrame, table: pd.DataFrame, wilcoxon: dict,
     return "\n\n".join(parts) + "\n"
 
 
-def replace_block(text: str, block: str) -> str:
-    """``text`` with everything between START and END replaced by ``block``; ValueError when the
+def _pattern(name: str) -> re.Pattern:
+    return re.compile(re.escape(start(name)) + r"\n(.*?)" + re.escape(end(name)), re.S)
+
+
+def replace_block(text: str, name: str, block: str) -> str:
+    """``text`` with the generated block ``name`` replaced by ``block``; ValueError when its
     markers are missing."""
-    pattern = re.compile(re.escape(START) + r"\n.*?" + re.escape(END), re.S)
-    if not pattern.search(text):
-        raise ValueError(f"the markers {START!r} ... {END!r} are missing")
-    return pattern.sub(lambda _: f"{START}\n{block}{END}", text, count=1)
+    if not _pattern(name).search(text):
+        raise ValueError(f"the markers {start(name)!r} ... {end(name)!r} are missing")
+    return _pattern(name).sub(lambda _: f"{start(name)}\n{block}{end(name)}", text, count=1)
 
 
-def block_of(text: str) -> str:
-    """What sits between START and END in ``text`` ('' without the markers)."""
-    found = re.search(re.escape(START) + r"\n(.*?)" + re.escape(END), text, re.S)
+def block_of(text: str, name: str) -> str:
+    """The generated block ``name`` of ``text`` ('' without its markers)."""
+    found = _pattern(name).search(text)
     return found.group(1) if found else ""

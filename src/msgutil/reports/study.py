@@ -166,8 +166,9 @@ def _margins(claims: pd.DataFrame) -> list[str]:
     if not given:
         return ["No equivalence margin was given: no estimand can be negligible.", ""]
     said = "; ".join(f"`{key}` δ = {margin:g} {MARGIN_WORDS[key]}" for key, margin in given.items())
-    return [f"Equivalence margins (config `statistics.margins`, fixed from the paper's numbers before any "
-            f"result they judge was computed; docs/interpretations.md, \"Equivalence margins\"): {said}.", ""]
+    return [f"Equivalence margins (config `statistics.margins`, set from the paper's own numbers; "
+            "docs/results.md, \"The margins' history\", says which results were public when they were fixed; "
+            f"docs/interpretations.md, \"Equivalence margins\"): {said}.", ""]
 
 
 def _recount(claims: pd.DataFrame, factor: float | None) -> pd.Series:
@@ -180,19 +181,23 @@ def _recount(claims: pd.DataFrame, factor: float | None) -> pd.Series:
     return pd.Series(levels, dtype=object).value_counts()
 
 
-def _sensitivity(claims: pd.DataFrame) -> list[str]:
-    """The verdict counts without a margin and at 0.5δ, δ and 2δ."""
+def sensitivity_table(claims: pd.DataFrame) -> list[str]:
+    """The verdict counts without a margin and at 0.5δ, δ and 2δ (Markdown table lines)."""
     columns = {"no margin": _recount(claims, None)} | {f"{f:g}δ": _recount(claims, f) for f in SENSITIVITY}
     total = len(_judged(claims))
-    lines = ["## Verdicts and the margin", "",
-             f"Counts of the {total} judged (point, estimand) pairs of the study (both error metrics) "
-             "under each margin; \"no margin\" is the scale without the negligible level.", "",
-             "| Verdict | " + " | ".join(columns) + " |", "|:---|" + "---:|" * len(columns)]
+    lines = ["| Verdict | " + " | ".join(columns) + " |", "|:---|" + "---:|" * len(columns)]
     for level in (cl.REPRODUCED, cl.DIRECTION_HOLDS, cl.NEGLIGIBLE, cl.INCONCLUSIVE, cl.CONTRADICTED):
         lines.append(f"| {level} | " + " | ".join(str(int(c.get(level, 0))) for c in columns.values()) + " |")
     share = {name: 100 * c.get(cl.INCONCLUSIVE, 0) / total if total else math.nan for name, c in columns.items()}
     lines.append("| *share inconclusive* | " + " | ".join(f"{v:.0f}%" for v in share.values()) + " |")
-    return lines + [""]
+    return lines
+
+
+def _sensitivity(claims: pd.DataFrame) -> list[str]:
+    return ["## Verdicts and the margin", "",
+            f"Counts of the {len(_judged(claims))} judged (point, estimand) pairs of the study (both error "
+            "metrics) under each margin; \"no margin\" is the scale without the negligible level.", "",
+            *sensitivity_table(claims), ""]
 
 
 def _seeds_table(claims: pd.DataFrame) -> list[str]:

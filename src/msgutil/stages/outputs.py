@@ -20,6 +20,7 @@ lazy_import(
     "msgutil.reports.replication",
     "msgutil.reports.study",
     "msgutil.reports.findings",
+    "msgutil.reports.results_doc",
     "msgutil.stats.claims",
     "msgutil.stats.inference",
     "msgutil.stats.frontier",
@@ -31,7 +32,7 @@ import pandas as pd
 from msgutil.stats import analysis, claims, controls as control_stats, frontier, inference, second_stage
 from msgutil.experiment import cells as experiment
 from msgutil.reports import environments as environments_report, findings as findings_report, plots
-from msgutil.reports import replication as report, study as study_report
+from msgutil.reports import replication as report, results_doc, study as study_report
 from msgutil.config import MATCHED, TEAM_MATCHED
 from msgutil.data.field import Field
 from msgutil.files import atomic_path, read_json, read_yaml, write_text
@@ -272,17 +273,29 @@ def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs:
     write_text(out_md, environments_report.environments_markdown(envs, read_yaml(reported_yaml), max_load, stage))
 
 
-def findings(config: dict, reported_yaml="paper/reported.yaml") -> str:
-    """The README's findings (``msgutil.reports.findings``) from the committed results of
-    ``config``: the study's claims and frontier comparisons, the default run's Table I,
-    handshake test and fitted GP length scale (from its replication report)."""
+def findings(config: dict, reported_yaml="paper/reported.yaml") -> dict[str, dict[str, str]]:
+    """The generated blocks of the user docs, {document: {block name: Markdown}}, from the
+    committed results of ``config``: the README's findings (``msgutil.reports.findings``) and
+    docs/results.md's numbers (``msgutil.reports.results_doc``)."""
     out, study_dir = Path(config["output"]["dir"]), Path(config["study"]["dir"])
     fitted = re.search(r'"length_scale_m": ([0-9.eE+-]+)', (out / "replication.md").read_text())
     if fitted is None:
         raise ValueError(f"{out / 'replication.md'}: no fitted GP length scale (length_scale_m)")
     comparisons = {p: pd.read_csv(study_dir / p / "stats" / "frontier_comparisons.csv")
                    for p in config["frontier"]["points"]}
-    return findings_report.findings_markdown(
-        pd.read_csv(study_dir / "claims.csv"), pd.read_csv(out / "tables" / "comms.csv"),
-        read_json(out / "stats" / "handshake_wilcoxon.json"), read_yaml(reported_yaml),
-        comparisons, float(fitted.group(1)))
+    study_claims = pd.read_csv(study_dir / "claims.csv")
+    table = pd.read_csv(out / "tables" / "comms.csv")
+    wilcoxon, reported = read_json(out / "stats" / "handshake_wilcoxon.json"), read_yaml(reported_yaml)
+    plan = config["study"]["second_stage"]["plan"]
+    readme = findings_report.findings_markdown(study_claims, table, wilcoxon, reported, comparisons,
+                                               float(fitted.group(1)))
+    results = {
+        "table-one": results_doc.table_one((out / "tables" / "comms.md").read_text(), table, wilcoxon, reported),
+        "study-verdicts": results_doc.study_table(study_claims),
+        "margins": results_doc.margins(study_claims),
+        "frontier": results_doc.frontier(comparisons),
+    }
+    if plan:
+        results["second-stage"] = results_doc.second_stage(
+            read_yaml(plan), read_yaml(Path(plan).parent / "second_stage.yaml"), study_claims, comparisons)
+    return {"README.md": {"findings": readme}, "docs/results.md": results}
