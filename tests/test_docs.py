@@ -87,3 +87,25 @@ def test_code_and_user_docs_cite_no_issue_numbers():
     cited = [f"{path.relative_to(ROOT)}: {m.group(0)}" for path in sources
              for m in re.finditer(r"\bissues? #?\d+", path.read_text(), flags=re.I)]
     assert len(sources) > 100 and not cited
+
+
+def test_the_architecture_rule_table_lists_every_rule_of_the_workflow():
+    rules = {name for smk in (ROOT / "workflow" / "rules").glob("*.smk")
+             for name in re.findall(r"^rule (\w+):", smk.read_text(), flags=re.M)}
+    tabled = set(re.findall(r"^\| `\w+\.smk` \| `(\w+)` \|", (ROOT / "docs" / "architecture.md").read_text(), flags=re.M))
+    assert rules <= tabled, f"rules missing from docs/architecture.md's table: {sorted(rules - tabled)}"
+    assert tabled - rules <= {"simulate_"}, f"docs/architecture.md tables rules that do not exist: {sorted(tabled - rules)}"
+
+
+def test_the_docs_name_the_frontier_points_and_count_the_api_functions_as_the_code_does():
+    import msgutil  # noqa: PLC0415
+    from msgutil.config import DEFAULT_CONFIG, load  # noqa: PLC0415
+
+    points = load(ROOT / DEFAULT_CONFIG)["frontier"]["points"]
+    usage = (ROOT / "docs" / "usage.md").read_text()
+    row = next(line for line in usage.splitlines() if line.startswith("| `results/study/<point>/tables/frontier.csv`"))
+    assert re.search(r"\(([^)]*)\)", row.split("|")[2]).group(1) == ", ".join(f"`{p}`" for p in points)
+    words = {4: "four", 5: "five", 6: "six", 7: "seven"}
+    n = len([name for name in msgutil.__all__ if name != "__version__"])
+    for doc, said in (("usage.md", f"with {words[n]} functions of `msgutil`"), ("api.md", f"{words[n]} functions in `msgutil`")):
+        assert said in " ".join((ROOT / "docs" / doc).read_text().split()), f"docs/{doc}: not '{said}'"
