@@ -1,6 +1,7 @@
 """Headless Chromium (Debian's ``chromium``) for the report tests: open a Snakemake report,
 click through it as a reader would, and read what the page shows."""
 
+import base64
 import html
 import json
 import os
@@ -55,6 +56,35 @@ def view(report: Path, out: Path, category: str | None = None, file: str | None 
     dom = re.sub(r"<(script|style)\b.*?</\1>", " ", dom, flags=re.S)
     shown = " ".join(html.unescape(re.sub(r"<[^>]+>", " ", dom)).split())
     return shown, image.imread(shot)
+
+
+# Opens a category, then the result ``file`` in it (the row's first button, the eye).
+OPEN = """<script>window.addEventListener("load", () => setTimeout(() => {{
+  [...document.querySelectorAll("a")].find(a => a.textContent.trim() === {category}).click();
+  setTimeout(() => {{
+    const row = [...document.querySelectorAll("tbody tr")].find(r => r.textContent.includes({file}));
+    const eye = row.querySelectorAll("a")[0];
+    document.body.setAttribute("data-eye-download", eye.hasAttribute("download") ? "yes" : "no");
+    eye.click();
+  }}, 500);
+}}, 500));</script>"""
+
+
+def opened(report: Path, out: Path, category: str, file: str) -> tuple[str, bool, np.ndarray]:
+    """The HTML of the page the report shows for result ``file`` of ``category`` (decoded from
+    its iframe; '' when none is shown), whether its button is a download link instead, and a
+    screenshot (``out``.png)."""
+    text = report.read_text()
+    end = text.rindex("</body>")
+    page = out.with_suffix(".html")
+    page.write_text(text[:end] + OPEN.format(category=json.dumps(category), file=json.dumps(file)) + text[end:])
+    shot = out.with_suffix(".png")
+    run = {"check": True, "capture_output": True, "text": True, "timeout": 180}
+    subprocess.run([chromium(), *FLAGS, f"--screenshot={shot}", page.as_uri()], **run)
+    dom = subprocess.run([chromium(), *FLAGS, "--dump-dom", page.as_uri()], **run).stdout
+    frame = re.search(r'<iframe src="data:text/html;[^"]*base64,([^"]+)"', dom)
+    shown = base64.b64decode(html.unescape(frame.group(1))).decode() if frame else ""
+    return shown, 'data-eye-download="yes"' in dom, image.imread(shot)
 
 
 def blank(pixels: np.ndarray) -> bool:

@@ -322,28 +322,44 @@ def documented_report_command(name: str) -> list[str]:
     return shlex.split(line)[1:]
 
 
+def documented_pages_command() -> list[str]:
+    """The arguments after ``snakemake`` of docs/usage.md's command that writes the study report's pages."""
+    text = (ROOT / "docs" / "usage.md").read_text()
+    line = next(line for line in text.splitlines() if line.startswith("snakemake --cores 2 study frontier --allowed"))
+    return shlex.split(line)[1:]
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("run, name, config, views", [
+@pytest.mark.parametrize("run, name, config, views, pages", [
     ("small", "report.html", SMALL, [
         (None, None, "This workflow replicates"),
-        ("Table I", "tables/comms.csv", "Table I of the paper"),
-        ("Replication", "replication.md", "The replication report puts the paper's reported numbers"),
+        ("Table I", "pages/comms.html", "Table I of the paper"),
+        ("Replication", "pages/replication.html", "The replication report puts the paper's reported numbers"),
         ("Network load", "cumulative_load.png", "Cumulative attempted transmissions"),
-    ]),
+    ], [("Table I", "pages/comms.html", "Median Decrease (attempted)"),
+        ("Replication", "pages/replication.html", "Run context")]),
     ("study", "study.html", STUDY, [
-        (None, None, "The study target repeats the replication"),
+        (None, None, "This report holds the study and the load-accuracy frontier"),
         ("Study", "claims_map.png", "The claims map: one row per estimand"),
-        ("Study", "study.md", "The study report. It opens with a one-screen summary"),
-        ("Frontier", "environments.md", "The replication in each environment"),
+        ("Study", "pages/study.html", "The study report. It opens with a one-screen summary"),
+        ("Frontier", "pages/environments.html", "The replication in each environment"),
         ("Frontier", "default/figures/frontier.png", "The load-accuracy frontier at one study point"),
-    ]),
+    ], [("Study", "pages/study.html", "When do the paper's claims hold?"),
+        ("Frontier", "pages/environments.html", "In one screen")]),
 ])
-def test_the_html_report_shows_its_results_with_captions(run, name, config, views, request, tmp_path):
+def test_the_html_report_shows_its_results_with_captions(run, name, config, views, pages, request, tmp_path):
     """The documented report command, opened in headless Chromium as a reader would: the
-    front page and each result's details are drawn (not blank) and show their caption."""
+    front page and each result's details are drawn (not blank) and show their caption, and
+    each Markdown report opens as a rendered page with HTML tables, not as a download."""
     cwd = request.getfixturevalue("small_runs")["2"] if run == "small" else request.getfixturevalue("tiny_study")
+    if run == "study":
+        snakemake(cwd, *config, *documented_pages_command())
     snakemake(cwd, *config, *documented_report_command(name))
     report = cwd / name
+    for k, (category, file, text) in enumerate(pages):
+        page, download, pixels = browser.opened(report, tmp_path / f"page{k}", category, file)
+        assert not download and not browser.blank(pixels), (category, file)
+        assert text in page and "<table>" in page and "<h1>" in page, (category, file)
     for k, (category, file, caption) in enumerate(views):
         shown, pixels = browser.view(report, tmp_path / f"view{k}", category, file)
         assert not browser.blank(pixels), (category, file)

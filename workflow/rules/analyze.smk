@@ -7,11 +7,7 @@ rule table:
     input:
         cells="{root}/collected/cells.parquet",
     output:
-        csv=report(
-            "{root}/tables/comms.csv",
-            caption="../report/table.rst",
-            category="Table I",
-        ),
+        csv="{root}/tables/comms.csv",
         md="{root}/tables/comms.md",
         tex="{root}/tables/comms.tex",
     log:

@@ -121,11 +121,7 @@ rule environments_report:
         ],
         plan=SECOND_STAGE_PLAN,
     output:
-        report(
-            ENVIRONMENTS_REPORT,
-            caption="../report/environments.rst",
-            category="Frontier",
-        ),
+        ENVIRONMENTS_REPORT,
     log:
         f"{STUDY_DIR}/logs/environments_report.log",
     conda:

@@ -1,5 +1,7 @@
-# The replication report: the paper's reported numbers next to the regenerated ones.
-# Stages: replication_report (msgutil.stages.outputs; msgutil.reports.replication).
+# The replication report: the paper's reported numbers next to the regenerated ones, and
+# each Markdown report as a page of the HTML report (PAGE_SOURCES in paths.smk).
+# Stages: replication_report, report_page (msgutil.stages.outputs; msgutil.reports.replication,
+# msgutil.reports.pages).
 
 
 rule replication_report:
@@ -12,11 +14,7 @@ rule replication_report:
         gp="{root}/calibration/gp.yaml",
         thresholds="{root}/calibration/thresholds.yaml",
     output:
-        report(
-            "{root}/replication.md",
-            caption="../report/replication.rst",
-            category="Replication",
-        ),
+        "{root}/replication.md",
     log:
         "{root}/logs/replication_report.log",
     conda:
@@ -29,3 +27,27 @@ rule replication_report:
         raster=raster_of,
     script:
         "../scripts/replication_report.py"
+
+
+rule report_page:
+    input:
+        md=lambda w: PAGE_SOURCES[w.page][0],
+    output:
+        report(
+            "{page}.html",
+            caption="../report/page.rst",
+            category=lambda w: PAGE_SOURCES[w.page][1],
+        ),
+    log:
+        "{page}.log",
+    wildcard_constraints:
+        page="|".join(re.escape(stem) for stem in PAGE_SOURCES),
+    conda:
+        ENV
+    threads: 1
+    resources:
+        mem_mb=500,
+    params:
+        title=lambda w: PAGE_SOURCES[w.page][1],
+    script:
+        "../scripts/report_page.py"

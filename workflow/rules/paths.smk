@@ -188,6 +188,17 @@ STUDY_CLAIMS = f"{STUDY_DIR}/claims.csv"
 STUDY_MAP = expand(f"{_STUDY_TOP}/figures/claims_map.{{ext}}", ext=["pdf", "png"])
 STUDY_REPORT = f"{_STUDY_TOP}/study.md"
 ENVIRONMENTS_REPORT = f"{_STUDY_TOP}/environments.md"
+# The Markdown reports as pages of the HTML report, written by report_page (git-ignored):
+# page stem -> (its Markdown report, its category in the report).
+PAGE_SOURCES = {
+    f"{RESULTS}/pages/comms": (f"{RESULTS}/tables/comms.md", "Table I"),
+    f"{RESULTS}/pages/replication": (REPORT, "Replication"),
+    f"{_STUDY_TOP}/pages/study": (STUDY_REPORT, "Study"),
+    f"{_STUDY_TOP}/pages/environments": (ENVIRONMENTS_REPORT, "Frontier"),
+}
+DEFAULT_PAGES = [f"{RESULTS}/pages/{name}.html" for name in ("comms", "replication")]
+STUDY_PAGES = [f"{_STUDY_TOP}/pages/study.html"]
+FRONTIER_PAGES = [f"{_STUDY_TOP}/pages/environments.html"]
 
 
 def point_outputs(root):

@@ -56,7 +56,7 @@ rule study_summary:
         plan=SECOND_STAGE_PLAN,
     output:
         claims=STUDY_CLAIMS,
-        md=report(STUDY_REPORT, caption="../report/study.rst", category="Study"),
+        md=STUDY_REPORT,
         pdf=STUDY_MAP[0],
         png=report(STUDY_MAP[1], caption="../report/claims_map.rst", category="Study"),
     log:

@@ -20,6 +20,7 @@ lazy_import(
     "msgutil.reports.replication",
     "msgutil.reports.study",
     "msgutil.reports.findings",
+    "msgutil.reports.pages",
     "msgutil.reports.results_doc",
     "msgutil.stats.claims",
     "msgutil.stats.inference",
@@ -32,7 +33,7 @@ import pandas as pd
 from msgutil.stats import analysis, claims, controls as control_stats, frontier, inference, second_stage
 from msgutil.experiment import cells as experiment
 from msgutil.reports import environments as environments_report, findings as findings_report, plots
-from msgutil.reports import replication as report, results_doc, study as study_report
+from msgutil.reports import pages, replication as report, results_doc, study as study_report
 from msgutil.config import MATCHED, TEAM_MATCHED
 from msgutil.data.field import Field
 from msgutil.files import atomic_path, read_json, read_yaml, write_text
@@ -271,6 +272,12 @@ def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs:
         found = {env["point"]: env["comparisons"] for env in envs.values() if env["comparisons"] is not None}
         stage = study_report.second_stage_lines(plan, second_stage.changed_verdicts(plan, {}, found), "frontier")
     write_text(out_md, environments_report.environments_markdown(envs, read_yaml(reported_yaml), max_load, stage))
+
+
+def report_page(md_path, out_html, title: str) -> None:
+    """A Markdown report as an HTML page of the Snakemake report (``msgutil.reports.pages``);
+    ``title`` heads a report that has no heading of its own."""
+    write_text(out_html, pages.html_page(Path(md_path).read_text(), title))
 
 
 def findings(config: dict, reported_yaml="paper/reported.yaml") -> dict[str, dict[str, str]]:

@@ -9,3 +9,7 @@ cores: 2
 # cells one after another. Every other rule declares its own mem_mb.
 default-resources:
   mem_mb: 500
+  # Snakemake's own default disk_mb reads the inputs' sizes, which `snakemake --report`
+  # cannot evaluate (it warned "coroutine ... was never awaited" once per rule); no rule
+  # here needs more than this of scratch disk.
+  disk_mb: 1000
