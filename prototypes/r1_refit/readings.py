@@ -3,9 +3,9 @@
 PROTOTYPE, outside the pipeline: nothing under src/ is changed. It reuses msgutil's
 mission, GP, objective, fit and calibration functions, and swaps in
 
-* R2 ``SampleMeanGP``: a LatticeGP whose prior mean is the sample mean of its own
-  data (the mean part of scikit-learn's ``normalize_y``; the std rescaling is not
-  prototyped). The empty model keeps the mission's prior mean.
+* R2 ``SampleMeanGP``: the pipeline's own (``msgutil.sim.gp.SampleMeanGP``,
+  ``planner.reads_values``), the prior mean the sample mean of the model's data, here only
+  as the reading R1 is compared with.
 * R1 ``RefitObjective``: an Objective that, for every model it evaluates, refits
   (length scale, signal variance, GLS constant mean) by maximum marginal likelihood on
   that model's data with ``msgutil.experiment.calibration.fit_hyper`` (the package's pilot fit,
@@ -26,92 +26,15 @@ from __future__ import annotations
 import weakref
 
 import numpy as np
-from scipy.linalg import cholesky, LinAlgError, solve_triangular
 
 import msgutil.sim.mission as mission_mod
 import msgutil.sim.planner as planner_mod
 from msgutil.experiment.calibration import fit_hyper
-from msgutil.sim.gp import Hyper, Lattice, LatticeGP, NumericalError, Scatter
+from msgutil.sim.gp import Hyper, Lattice, LatticeGP, SampleMeanGP  # noqa: F401 - SampleMeanGP: R2, the pipeline's
 from msgutil.sim.objective import Objective
 
 ORIGINAL_PLANNING_SCORES = planner_mod.planning_scores
 ORIGINAL_PLAN = mission_mod.plan
-
-
-# ----------------------------------------------------------------------------- R2
-class SampleMeanGP(LatticeGP):
-    """LatticeGP with prior mean = the sample mean of its own observations y (n > 0).
-
-    The Cholesky factor does not depend on the mean, so the model keeps the base's
-    blocks and whitens both y and the ones vector: white = L^-1 y, white1 = L^-1 1,
-    and alpha = L^-T (white - m white1) with m = mean(y).
-    """
-
-    def __init__(self, lattice, rows=None, cols=None, y=None, blocks=(), white=None, ancestors=(), white1=None):
-        super().__init__(lattice, rows, cols, y, blocks, white, ancestors)
-        self.white1 = np.zeros(0) if white1 is None else white1
-
-    @property
-    def offset(self) -> float:
-        return float(self.y.mean()) if self.n else self.lattice.hyper.mean
-
-    def extend_parts(self, parts) -> "SampleMeanGP":
-        lat, hyp = self.lattice, self.lattice.hyper
-        parts = [(np.asarray(r), np.asarray(c), np.asarray(v, dtype=float)) for r, c, v in parts]
-        rows, cols, y = (np.concatenate(column) for column in zip(*parts))
-        k_new = lat.kernel(rows, cols, rows, cols) + hyp.noise_var * np.eye(len(y))
-        cross = np.hstack(self.whitened_sets([(r, c) for r, c, _ in parts]))
-        try:
-            corner = cholesky(k_new - cross.T @ cross, lower=True, check_finite=False)
-        except LinAlgError as err:
-            raise NumericalError(f"SampleMeanGP: not positive definite ({err})") from None
-        new_white = solve_triangular(corner, y - cross.T @ self.white, lower=True, check_finite=False)
-        new_white1 = solve_triangular(corner, 1.0 - cross.T @ self.white1, lower=True, check_finite=False)
-        return SampleMeanGP(
-            lat,
-            np.concatenate([self.rows, rows]),
-            np.concatenate([self.cols, cols]),
-            np.concatenate([self.y, y]),
-            self.blocks + ((np.ascontiguousarray(cross.T), corner),),
-            np.concatenate([self.white, new_white]),
-            ancestors=((self._whitened,) + self._ancestor_whitened)[:6],
-            white1=np.concatenate([self.white1, new_white1]),
-        )
-
-    def _back(self, rhs: np.ndarray) -> np.ndarray:
-        out = np.empty(self.n)
-        pending = np.zeros(self.n)
-        for lower, corner in reversed(self.blocks):
-            start, stop = lower.shape[1], lower.shape[1] + len(corner)
-            out[start:stop] = solve_triangular(
-                corner, rhs[start:stop] - pending[start:stop], lower=True, trans="T", check_finite=False
-            )
-            pending[:start] += lower.T @ out[start:stop]
-        return out
-
-    @property
-    def alpha(self) -> np.ndarray:
-        if "_alpha" not in self.__dict__:
-            self.__dict__["_alpha"] = self._back(self.white - self.offset * self.white1)
-        return self.__dict__["_alpha"]
-
-    @property
-    def mean_lattice(self) -> np.ndarray:
-        if "_mean_lattice" not in self.__dict__:
-            lat = self.lattice
-            if self.n:
-                sc = Scatter(self.rows, self.cols)
-                out = self.offset + lat.hyper.signal_var * (
-                    lat.Ky[:, sc.used_rows] @ sc.sum_at(self.alpha) @ lat.Kx[:, sc.used_cols].T
-                )
-            else:
-                out = np.full(lat.shape, self.offset)
-            out.flags.writeable = False
-            self.__dict__["_mean_lattice"] = out
-        return self.__dict__["_mean_lattice"]
-
-    def predict(self, rows, cols):
-        return self.offset + self.lattice.kernel(rows, cols, self.rows, self.cols) @ self.alpha
 
 
 # ----------------------------------------------------------------------------- R1
