@@ -101,8 +101,19 @@ COMMITTED_FRONTIERS = sorted((Path(__file__).resolve().parents[1] / "results/stu
 @pytest.mark.parametrize("table", COMMITTED_FRONTIERS, ids=lambda p: p.parts[-3])
 def test_the_committed_frontier_figures_are_what_the_code_draws(table, tmp_path):
     """The styles of users' methods leave the paper's and the controls' curves as they were."""
-    _, png = plots.frontier(pd.read_csv(table), tmp_path / "frontier")
+    from msgutil.stages.outputs import frontier_title  # noqa: PLC0415
+
+    title = frontier_title(table.parts[-3], table.parents[1] / "stats/frontier_comparisons.csv")
+    _, png = plots.frontier(pd.read_csv(table), tmp_path / "frontier", title)
     assert png.read_bytes() == (table.parents[1] / "figures/frontier.png").read_bytes()
+
+
+def test_a_frontier_title_names_the_point_and_its_seeds():
+    from msgutil.stages.outputs import frontier_title  # noqa: PLC0415
+
+    study = Path(__file__).resolve().parents[1] / "results/study"
+    assert frontier_title("gp_l40", study / "gp_l40/stats/frontier_comparisons.csv") == (
+        "Load-accuracy frontier at gp_l40, 105 seeds")
 
 
 def test_every_frontier_curve_has_its_own_style_and_a_users_never_a_controls():
@@ -118,7 +129,8 @@ def test_every_frontier_curve_has_its_own_style_and_a_users_never_a_controls():
         assert style["ls"] == "-"
         assert style["color"] not in {s["color"] for m, s in styles.items() if m != user}
         assert style["marker"] not in set(plots.FRONTIER_MARKERS.values())  # the paper's methods' and controls'
-    assert len(set(plots.USER_COLOURS) | set(plots.METHOD_COLOURS.values())) == 10  # the palette's ten
+    palette = set(plots.USER_COLOURS) | set(plots.METHOD_COLOURS.values()) | set(plots.CONTROL_COLOURS.values())
+    assert len(palette) == 10  # the colour-blind palette's ten, each used once
 
 
 def test_the_frontier_draws_a_panel_per_reading_the_table_holds(tmp_path):

@@ -79,7 +79,8 @@ rule frontier_table:
 
 rule frontier_figure:
     input:
-        "{root}/tables/frontier.csv",
+        table="{root}/tables/frontier.csv",
+        comparisons="{root}/stats/frontier_comparisons.csv",
     output:
         "{root}/figures/frontier.pdf",
         report(
@@ -94,6 +95,8 @@ rule frontier_figure:
     threads: BLAS_THREADS
     resources:
         mem_mb=1000,
+    params:
+        point=lambda w: ROOT_NAMES[w.root],
     script:
         "../scripts/frontier_figure.py"
 

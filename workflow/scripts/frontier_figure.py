@@ -7,4 +7,5 @@ from msgutil.stages import outputs
 from msgutil.jobs import job
 
 with job(snakemake.log[0], snakemake.threads):
-    outputs.frontier_figure(snakemake.input[0], Path(snakemake.output[0]).with_suffix(""))
+    outputs.frontier_figure(snakemake.input.table, Path(snakemake.output[0]).with_suffix(""),
+                            snakemake.params.point, snakemake.input.comparisons)

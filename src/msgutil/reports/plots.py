@@ -61,11 +61,12 @@ STYLE = {
 PNG_DPI = 150
 
 
-CONTROL_GREYS = {"distance": "0.35", "random": "0.65"}  # the controls are drawn in grey
+# The controls: two more colours of the colour-blind palette (dashed on the frontier).
+CONTROL_COLOURS = {"distance": "#de8f05", "random": "#56b4e9"}
 
 
 def _colour(method: str) -> str:
-    return METHOD_COLOURS.get(method, CONTROL_GREYS.get(method, "0.4"))
+    return METHOD_COLOURS.get(method, CONTROL_COLOURS.get(method, "0.4"))
 
 
 def _save(fig: Figure, stem) -> tuple[Path, Path]:
@@ -318,8 +319,8 @@ FRONTIER_LABELS = {  # RMSE reading (stats.frontier.ERROR_COLUMNS) -> its axis l
 
 
 # Users' methods on the frontier: the colour-blind palette's colours that no paper method
-# uses and markers that no other curve uses, solid (the controls are grey and dashed).
-USER_COLOURS = ("#de8f05", "#56b4e9", "#ca9161", "#fbafe4", "#ece133")
+# and no control uses and markers that no other curve uses, solid (the controls are dashed).
+USER_COLOURS = ("#ca9161", "#fbafe4", "#ece133")
 USER_MARKERS = ("*", "h", "<", ">", "p", "8")
 # Every other curve's marker: each paper method and each control its own.
 FRONTIER_MARKERS = {"action": "o", "reward": "^", "ego_reward": "v", "always": "s", "never": "D",
@@ -328,7 +329,7 @@ FRONTIER_MARKERS = {"action": "o", "reward": "^", "ego_reward": "v", "always": "
 
 def frontier_style(method: str, swept: bool, users: list[str]) -> dict:
     """{color, marker, ls} of a method's frontier curve: the paper's methods in their
-    colours, the controls in two greys and dashed, each with a marker of its own
+    colours, the controls in theirs and dashed, each with a marker of its own
     (FRONTIER_MARKERS), and users' methods (``users``, in legend order) each a colour of
     USER_COLOURS and a marker of USER_MARKERS, solid. ``swept``: whether it has a curve
     (the unswept Always and Never are points)."""
@@ -336,15 +337,15 @@ def frontier_style(method: str, swept: bool, users: list[str]) -> dict:
         i = users.index(method)
         return {"color": USER_COLOURS[i % len(USER_COLOURS)], "marker": USER_MARKERS[i % len(USER_MARKERS)], "ls": "-"}
     return {"color": _colour(method), "marker": FRONTIER_MARKERS.get(method, "o" if swept else "s"),
-            "ls": "--" if method in CONTROL_GREYS else "-"}
+            "ls": "--" if method in CONTROL_COLOURS else "-"}
 
 
-def frontier(table: pd.DataFrame, stem) -> tuple[Path, Path]:
+def frontier(table: pd.DataFrame, stem, title: str | None = None) -> tuple[Path, Path]:
     """Attempted load (x) against the RMSE change vs Always (y), one panel per RMSE reading the
     table holds (the paper's quantile RMSE in the first row, the added field RMSE in the
     second): one line per swept method through its percentiles with 95% CI bars on both axes,
-    Always and Never as points (``frontier_style``)."""
-    users = [m for m in method_order(table["method"]) if m not in METHOD_COLOURS and m not in CONTROL_GREYS]
+    Always and Never as points (``frontier_style``); ``title`` above the panels."""
+    users = [m for m in method_order(table["method"]) if m not in METHOD_COLOURS and m not in CONTROL_COLOURS]
     panels = {reading: columns for reading, columns in ERROR_COLUMNS.items() if set(columns) <= set(table.columns)}
     n_rows = -(-len(panels) // 2)
     with matplotlib.rc_context(STYLE):
@@ -365,6 +366,8 @@ def frontier(table: pd.DataFrame, stem) -> tuple[Path, Path]:
             ax.set_xlabel("Attempted transmissions per mission (network load)")
             ax.set_ylabel(FRONTIER_LABELS[reading])
         ax.legend(frameon=True, fontsize="small")
+        if title:
+            fig.suptitle(title)
         return _save(fig, stem)
 
 

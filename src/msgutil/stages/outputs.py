@@ -235,9 +235,16 @@ def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dic
     _write_csv(control_stats.frontier_claims(point, found), out_claims_csv)
 
 
-def frontier_figure(table_csv, stem) -> None:
-    """Attempted load against RMSE change, one line per method with its 95% bands."""
-    plots.frontier(pd.read_csv(table_csv), stem)
+def frontier_title(point: str, comparisons_csv) -> str:
+    """A frontier figure's title: its point and its seeds (frontier_comparisons.csv's n_seeds)."""
+    seeds = pd.read_csv(comparisons_csv)["n_seeds"].dropna().astype(int).unique()
+    return f"Load-accuracy frontier at {point}, {', '.join(map(str, seeds))} seeds"
+
+
+def frontier_figure(table_csv, stem, point: str, comparisons_csv) -> None:
+    """Attempted load against RMSE change, one line per method with its 95% bands, titled
+    with the point and its seeds."""
+    plots.frontier(pd.read_csv(table_csv), stem, frontier_title(point, comparisons_csv))
 
 
 def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs: dict, reported_yaml,
