@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from msgutil.stats import analysis, claims, inference
-from msgutil.reports import plots, replication as report, study as study_report
+from msgutil.reports import claims_map, replication as report, study as study_report
 from msgutil.stages import outputs as reporting
 from markdown_text import rough_edges
 
@@ -150,7 +150,7 @@ def test_claims_map_has_one_cell_per_point_and_claim(two_points, tmp_path):
     assert verdicts.shape == (two_points["claim"].nunique(), 2)
     assert list(verdicts.columns) == ["paper_like", "swapped"] and verdicts.notna().all().all()
     assert verdicts.loc["reward_tradeoff_load", "swapped"] == claims.CONTRADICTED
-    pdf, png = plots.claims_map(two_points, tmp_path / "claims_map")
+    pdf, png = claims_map.draw(two_points, tmp_path / "claims_map")
     assert pdf.stat().st_size > 0 and png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     with pytest.raises(ValueError, match="more than once"):
         claims.claims_wide(pd.concat([two_points, two_points.iloc[:1]]), "verdict")

@@ -18,9 +18,7 @@ import pandas as pd
 import seaborn as sns
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from matplotlib.patches import Patch, Rectangle
 
-from msgutil.stats import claims as claim_verdicts
 from msgutil.files import atomic_path
 from msgutil.stats.analysis import (
     format_number,
@@ -39,15 +37,6 @@ METHOD_COLOURS = {  # from seaborn's "colorblind" palette; Always (the baseline)
     "ego_reward": "#029e73",
     "never": "#d55e00",
     "reward": "#cc78bc",
-}
-VERDICT_COLOURS = {  # a fixed legend: green where a claim holds, red where it fails, purple: no effect beyond δ
-    claim_verdicts.REPRODUCED: "#1a9850",
-    claim_verdicts.DIRECTION_HOLDS: "#a6d96a",
-    claim_verdicts.NEGLIGIBLE: "#b2abd2",
-    claim_verdicts.INCONCLUSIVE: "#fee08b",
-    claim_verdicts.CONTRADICTED: "#d73027",
-    claim_verdicts.NOT_EVALUABLE: "#e0e0e0",
-    claim_verdicts.MATCHED: "#9ecae1",
 }
 ROBOT_COLOURS = sns.color_palette("tab10", 10).as_hex()
 ATTEMPTED_COLOUR = "tab:blue"
@@ -249,35 +238,6 @@ def handshake(cells: pd.DataFrame, stats: dict, stem) -> tuple[Path, Path]:
         ax.set_xlim(-0.5, 1.5)
         ax.set_ylabel("Final quantile RMSE")
         fig.legend(loc="outside right center", frameon=False)
-        return _save(fig, stem)
-
-
-def claims_map(claims: pd.DataFrame, stem) -> tuple[Path, Path]:
-    """Claims (rows) x study points (columns), coloured by verdict, the estimate written in each cell.
-
-    ``claims`` is ``claims.point_claims`` output of one or more points (concatenated).
-    """
-    verdicts = claim_verdicts.claims_wide(claims, "verdict")
-    estimates = claim_verdicts.claims_wide(claims, "estimate")
-    n_claims, n_points = verdicts.shape
-    with matplotlib.rc_context(STYLE):
-        fig = _figure(figsize=(2.0 + 1.1 * n_points, 1.2 + 0.38 * n_claims))
-        ax = fig.subplots()
-        for i, claim in enumerate(verdicts.index):
-            for j, point in enumerate(verdicts.columns):
-                level = verdicts.iloc[i, j]
-                colour = VERDICT_COLOURS.get(level, "white")  # white: the point lacks this claim
-                ax.add_patch(Rectangle((j - 0.5, i - 0.5), 1, 1, facecolor=colour, edgecolor="white"))
-                if isinstance(level, str):
-                    ax.text(j, i, format_number(estimates.iloc[i, j], ".3g"), ha="center", va="center",
-                            fontsize="x-small")
-        ax.set_xlim(-0.5, n_points - 0.5)
-        ax.set_ylim(n_claims - 0.5, -0.5)
-        ax.set_xticks(range(n_points), verdicts.columns, rotation=45, ha="right")
-        ax.set_yticks(range(n_claims), verdicts.index)
-        ax.grid(False)
-        handles = [Patch(facecolor=c, edgecolor="0.6", label=level) for level, c in VERDICT_COLOURS.items()]
-        fig.legend(handles=handles, loc="outside upper center", ncols=3, frameon=False, fontsize="small")
         return _save(fig, stem)
 
 

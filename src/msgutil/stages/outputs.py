@@ -20,6 +20,7 @@ lazy_import(
     "msgutil.reports.replication",
     "msgutil.reports.study",
     "msgutil.reports.findings",
+    "msgutil.reports.claims_map",
     "msgutil.reports.pages",
     "msgutil.reports.results_doc",
     "msgutil.stats.claims",
@@ -32,7 +33,7 @@ import pandas as pd
 
 from msgutil.stats import analysis, claims, controls as control_stats, frontier, inference, second_stage
 from msgutil.experiment import cells as experiment
-from msgutil.reports import environments as environments_report, findings as findings_report, plots
+from msgutil.reports import claims_map, environments as environments_report, findings as findings_report, plots
 from msgutil.reports import pages, replication as report, results_doc, study as study_report
 from msgutil.config import MATCHED, TEAM_MATCHED
 from msgutil.data.field import Field
@@ -127,7 +128,7 @@ def study(points: list[str], claims_csvs, table_ci_csvs, reported_yaml, match_ya
     reported = read_yaml(reported_yaml)
     _write_csv(frame, out_claims_csv)
     write_text(out_md, study_report.study_markdown(frame, tables, matched, reported, readings, stage))
-    plots.claims_map(frame, claims_map_stem)
+    claims_map.draw(frame, claims_map_stem)
 
 
 def figure(name: str, inputs, stem, example: dict | None = None) -> None:
