@@ -202,11 +202,16 @@ def example_paths(field, paths_by_method: dict, stem, title: str) -> tuple[Path,
         return _save(fig, stem)
 
 
+DODGE = 0.06  # the handshake figure's horizontal offset between methods' columns
+
+
 def handshake(cells: pd.DataFrame, stats: dict, stem) -> tuple[Path, Path]:
     """Final RMSE without vs with oracle handshake, paired per cell (paper Fig. handshake).
 
     ``stats`` is ``analysis.handshake_wilcoxon`` output; the bar shows "*" when its
-    headline p <= 0.05, else "n.s.", and is annotated with that T and p.
+    headline p <= 0.05, else "n.s.", and is annotated with that T and p and the number of
+    pairs that are exact ties. Each method's points sit in a column of their own (``DODGE``
+    apart), so equal RMSEs of different methods do not hide one another.
     """
     pairs = handshake_pairs(cells)
     headline = stats[stats["headline"]]
@@ -217,12 +222,13 @@ def handshake(cells: pd.DataFrame, stats: dict, stem) -> tuple[Path, Path]:
         data = [pairs["rmse_no_handshake"].to_numpy(), pairs["rmse_handshake"].to_numpy()]
         ax.boxplot(data, positions=[0, 1], widths=0.35, showfliers=False,
                    medianprops={"color": "black"}, boxprops={"color": "0.3"})
-        for method in order:
+        for k, method in enumerate(order):
             p = pairs[pairs["method"] == method]
+            x0, x1 = 0.2 + DODGE * k, 0.8 - DODGE * (len(order) - 1 - k)
             for y0, y1 in zip(p["rmse_no_handshake"], p["rmse_handshake"]):
-                ax.plot([0.22, 0.78], [y0, y1], color=_colour(method), alpha=0.55, linewidth=0.9)
-            ax.scatter(np.full(len(p), 0.22), p["rmse_no_handshake"], s=10, color=_colour(method), zorder=3)
-            ax.scatter(np.full(len(p), 0.78), p["rmse_handshake"], s=10, color=_colour(method), zorder=3,
+                ax.plot([x0, x1], [y0, y1], color=_colour(method), alpha=0.55, linewidth=0.9)
+            ax.scatter(np.full(len(p), x0), p["rmse_no_handshake"], s=10, color=_colour(method), zorder=3)
+            ax.scatter(np.full(len(p), x1), p["rmse_handshake"], s=10, color=_colour(method), zorder=3,
                        label=DISPLAY_NAMES.get(method, method))
         top = max(pairs["rmse_no_handshake"].max(), pairs["rmse_handshake"].max())
         span = top - min(pairs["rmse_no_handshake"].min(), pairs["rmse_handshake"].min())
@@ -232,7 +238,8 @@ def handshake(cells: pd.DataFrame, stats: dict, stem) -> tuple[Path, Path]:
         ax.text(0.5, bar + 0.01 * span, mark, ha="center", va="bottom", fontsize="large")
         ax.set_ylim(top=bar + 0.25 * span)
         ax.text(0.5, 0.97, f"One-sided Wilcoxon ({stats['headline']}): T = {format_number(headline['T'])}, "
-                f"p = {format_number(headline['p'], '.3g')}, n = {stats['n_pairs']}",
+                f"p = {format_number(headline['p'], '.3g')}, n = {stats['n_pairs']}\n"
+                f"{stats['n_zero_differences']} of {stats['n_pairs']} pairs are exact ties",
                 transform=ax.transAxes, ha="center", va="top", fontsize="small")
         ax.set_xticks([0, 1], ["No handshake", "Oracle handshake"])
         ax.set_xlim(-0.5, 1.5)
