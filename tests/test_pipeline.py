@@ -343,7 +343,7 @@ def documented_pages_command() -> list[str]:
         ("Study", "claims_map.png", "The claims map: one row per estimand"),
         ("Study", "pages/study.html", "The study report. It opens with a one-screen summary"),
         ("Frontier", "pages/environments.html", "The replication in each environment"),
-        ("Frontier", "default/figures/frontier.png", "The load-accuracy frontier at one study point"),
+        ("Frontier", "default/figures/frontier.png", "The load-accuracy frontier at the study point and seeds"),
     ], [("Study", "pages/study.html", "When do the paper's claims hold?"),
         ("Frontier", "pages/environments.html", "In one screen")]),
 ])
