@@ -30,6 +30,7 @@ UNITS = {
     "p": ("significant", 6),  # p-values
     "snapped": ("significant", SNAP_SIGNIFICANT),  # hyperparameters and thresholds (already on the grid)
     "table_one": ("decimals", 4),  # every column of Table I's CSV (its historical format, %.4f)
+    "ratio": ("decimals", 4),  # ratios of two interval widths
 }
 
 

@@ -62,6 +62,9 @@ rule frontier_table:
         table="{root}/tables/frontier.csv",
         comparisons="{root}/stats/frontier_comparisons.csv",
         claims="{root}/stats/frontier_claims.csv",
+        paired="{root}/stats/frontier_paired.csv",
+        paired_loads="{root}/stats/frontier_paired_loads.csv",
+        below_always="{root}/stats/frontier_below_always.csv",
     log:
         "{root}/logs/frontier_table.log",
     conda:

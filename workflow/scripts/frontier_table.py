@@ -1,5 +1,6 @@
 """rule frontier_table: load and RMSE change with seed-bootstrap CIs per method and percentile,
-and the frontier claims (each utility against distance-only at equal load)."""
+the frontier claims (each utility against distance-only at equal load) and the paired
+comparisons at equal load."""
 
 from msgutil.stages import outputs
 from msgutil.jobs import job
@@ -15,4 +16,9 @@ with job(snakemake.log[0], snakemake.threads):
         snakemake.output.comparisons,
         snakemake.output.claims,
         dict(zip(snakemake.params.percentiles, snakemake.input.steps)),
+        {
+            "comparisons": snakemake.output.paired,
+            "loads": snakemake.output.paired_loads,
+            "below_always": snakemake.output.below_always,
+        },
     )

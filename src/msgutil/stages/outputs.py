@@ -26,7 +26,7 @@ lazy_import(
 import numpy as np  # noqa: E402 - after the lazy modules are registered
 import pandas as pd
 
-from msgutil.stats import analysis, claims, controls as control_stats, frontier, inference, second_stage
+from msgutil.stats import analysis, claims, controls as control_stats, frontier, inference, paired, second_stage
 from msgutil.experiment import cells as experiment
 from msgutil.reports import environments as environments_report, plots, replication as report, study as study_report
 from msgutil.config import MATCHED, TEAM_MATCHED
@@ -204,15 +204,18 @@ def team_matched_summary(choice: dict) -> dict:
 
 def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dict, out_csv,
                    point: str | None = None, out_comparisons_csv=None, out_claims_csv=None,
-                   sweep_steps: dict | None = None) -> None:
+                   sweep_steps: dict | None = None, out_paired: dict | None = None) -> None:
     """The frontier table from the point's cells and {percentile: collected cells / thresholds.yaml}
     (percentile None: the dense control settings), with {percentile: collected steps} the
     load of infinite-utility messages of each row, every utility x control x reading
     comparison at equal load (``controls.comparisons``) and the point's frontier claims
-    ("beats distance-only at equal load", ``controls.frontier_claims``) beside it."""
+    ("beats distance-only at equal load", ``controls.frontier_claims``) beside it; with
+    ``out_paired`` {"comparisons", "loads", "below_always": CSV path} the same comparisons by
+    the paired rule, per comparison and per load, and every curve's points against Always
+    (``msgutil.stats.paired``)."""
     stats_ = config["statistics"]
     cells = pd.read_parquet(point_cells)
-    table = frontier.frontier_table(
+    table, draws = frontier.frontier_rows(
         cells,
         {pct: pd.read_parquet(path) for pct, path in sweep_cells.items()},
         {pct: experiment.read_thresholds(path) for pct, path in thresholds.items()},
@@ -228,6 +231,13 @@ def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dic
     found = control_stats.comparisons(table, margin, int(cells["seed"].nunique()))
     _write_csv(found, out_comparisons_csv)
     _write_csv(control_stats.frontier_claims(point, found), out_claims_csv)
+    if out_paired is None:
+        return
+    summaries, per_load = paired.comparisons(table, draws, found, margin)
+    _write_csv(summaries, out_paired["comparisons"])
+    _write_csv(per_load, out_paired["loads"])
+    below = [paired.below_always(table, draws, e) for e in control_stats.readings(table)]
+    _write_csv(pd.concat(below, ignore_index=True), out_paired["below_always"])
 
 
 def frontier_figure(table_csv, stem) -> None:

@@ -97,6 +97,20 @@ def _curve(table: pd.DataFrame, method: str) -> pd.DataFrame:
     return rows.sort_values(["attempted_mean", "percentile"], kind="stable")
 
 
+def common_points(table: pd.DataFrame, method: str, control: str, error: str) -> pd.DataFrame:
+    """The rows of ``control``'s curve at whose loads ``method`` is compared with it (module
+    docstring): within ``method``'s load range, not at Always's or Never's load, with a finite
+    ``error`` and CI; empty if there are none."""
+    low, high = ci_columns(error)
+    mine, theirs = _curve(table, method), _curve(table, control)
+    if mine.empty or theirs.empty:
+        return theirs.iloc[:0]
+    load = mine["attempted_mean"].to_numpy(dtype=float)
+    at = theirs[theirs["attempted_mean"].between(load.min(), load.max())]
+    at = at[~at["attempted_mean"].isin(endpoint_loads(table))]
+    return at[np.isfinite(at[[error, low, high]].to_numpy(dtype=float)).all(axis=1)]
+
+
 def compare(table: pd.DataFrame, method: str, control: str, error: str = "rmse_change_pct",
             margin: float | None = None, n_seeds: int | None = None) -> dict:
     """``method`` against ``control`` at the control's loads (module docstring); without a
@@ -111,21 +125,17 @@ def compare(table: pd.DataFrame, method: str, control: str, error: str = "rmse_c
     be told only)}.
     """
     low, high = ci_columns(error)
-    mine, theirs = _curve(table, method), _curve(table, control)
+    mine = _curve(table, method)
     out = {"method": method, "control": control, "error": error, "n_loads": 0, "n_below": 0, "n_above": 0,
            "load_from": math.nan, "load_to": math.nan, "difference": math.nan,
            "difference_low": math.nan, "difference_high": math.nan, "largest_gap": math.nan,
            "largest_width": math.nan,
            "margin": math.nan if margin is None else margin, "n_seeds": math.nan if n_seeds is None else n_seeds,
            "seeds_needed": math.nan, "statement": NO_COMMON_LOAD}
-    if mine.empty or theirs.empty:
-        return out
-    load = mine["attempted_mean"].to_numpy(dtype=float)
-    at = theirs[theirs["attempted_mean"].between(load.min(), load.max())]
-    at = at[~at["attempted_mean"].isin(endpoint_loads(table))]
-    at = at[np.isfinite(at[[error, low, high]].to_numpy(dtype=float)).all(axis=1)]
+    at = common_points(table, method, control, error)
     if at.empty:
         return out
+    load = mine["attempted_mean"].to_numpy(dtype=float)
     x = at["attempted_mean"].to_numpy(dtype=float)
     value, lo, hi = (np.interp(x, load, mine[c].to_numpy(dtype=float)) for c in (error, low, high))
     gap, gap_low, gap_high = (commit(x, "pct") for x in (  # at the printed resolution, as the claims' CIs

@@ -11,6 +11,8 @@ seeds (``msgutil.stats.inference``). Always and Never are the frontier's end poi
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import pandas as pd
 
@@ -54,8 +56,9 @@ ERROR_COLUMNS = {
 LOAD_GRID_POINTS = 101  # loads at which two methods are compared (dominance)
 
 
-def _row(method: str, own: pd.DataFrame, always: pd.DataFrame, boot: inference.SeedBootstrap) -> dict:
-    """Load and error of one method's no-handshake cells ``own`` against Always's, with CIs."""
+def _row(method: str, own: pd.DataFrame, always: pd.DataFrame, boot: inference.SeedBootstrap) -> tuple[dict, dict]:
+    """Load and error of one method's no-handshake cells ``own`` against Always's, with CIs, and
+    their (estimate, (B,) replicates) by column ("attempted_mean" and each reading's error column)."""
     load, load_draws = inference.reduce_resampled(
         inference.seed_matrix(own, "attempted", ["quantile_set"], boot.seeds), boot, np.nanmean
     )
@@ -64,6 +67,7 @@ def _row(method: str, own: pd.DataFrame, always: pd.DataFrame, boot: inference.S
         "attempted_mean": load,
         **dict(zip(("attempted_ci_low", "attempted_ci_high"), inference.percentile_ci(load, load_draws))),
     }
+    draws = {"attempted_mean": (load, load_draws)}
     both = pd.concat([own, always])
     pairs = {} if method == "always" else {metric: rmse_pairs(both, metric) for metric, _ in READING_PARTS.values()}
     for reading, (column, low, high) in ERROR_COLUMNS.items():
@@ -73,7 +77,8 @@ def _row(method: str, own: pd.DataFrame, always: pd.DataFrame, boot: inference.S
         else:
             error, error_draws = inference.rmse_change(pairs[metric], statistic, boot)
         row |= {column: error, **dict(zip((low, high), inference.percentile_ci(error, error_draws)))}
-    return row | {"n_cells": len(own)}
+        draws[column] = (error, error_draws)
+    return row | {"n_cells": len(own)}, draws
 
 
 def infinite_load(steps: pd.DataFrame, method: str, n_cells: int) -> float:
@@ -84,10 +89,31 @@ def infinite_load(steps: pd.DataFrame, method: str, n_cells: int) -> float:
     return float(own.loc[np.isinf(own["utility"].to_numpy(dtype=float)), "attempted"].sum() / n_cells)
 
 
+@dataclass(frozen=True)
+class FrontierDraws:
+    """A frontier table's rows on the original seeds and on every seed resample, unrounded.
+
+    ``estimate`` {column: (n_rows,)} and ``replicates`` {column: (n_rows, B)} for
+    "attempted_mean" and each error column of ``ERROR_COLUMNS``, in the table's row order;
+    every row was evaluated on the same B resamples of the same seeds (``n_seeds``).
+    """
+
+    estimate: dict
+    replicates: dict
+    n_seeds: int
+
+
 def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_resamples: int, seed: int,
                    percentile_of: dict | None = None, sweep_steps: dict | None = None) -> pd.DataFrame:
-    """The frontier rows (``COLUMNS``): Always and Never from ``point_cells`` (the point's
-    collected cells), then every method of every ``sweep[percentile]`` frame (that
+    """``frontier_rows``' table."""
+    return frontier_rows(point_cells, sweep, thresholds, n_resamples, seed, percentile_of, sweep_steps)[0]
+
+
+def frontier_rows(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_resamples: int, seed: int,
+                  percentile_of: dict | None = None,
+                  sweep_steps: dict | None = None) -> tuple[pd.DataFrame, FrontierDraws]:
+    """(table, its ``FrontierDraws``). The table's rows (``COLUMNS``): Always and Never from
+    ``point_cells`` (the point's collected cells), then every method of every ``sweep[percentile]`` frame (that
     percentile's collected cells) with its threshold ``threshold_for(method,
     thresholds[percentile])`` (that root's ``read_thresholds``). The random control's
     rows (random_p<100 p> cells) are method ``random`` with T = 1 - p; the dense control
@@ -103,7 +129,11 @@ def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_r
     always = base[base["method"] == "always"]
     boot = inference.seed_bootstrap(always["seed"], n_resamples, seed)
     endpoint = {"percentile": np.nan, "threshold": np.nan, "send_at_atom": np.nan, "attempted_infinite_mean": np.nan}
-    rows = [_row(m, base[base["method"] == m], always, boot) | endpoint for m in ENDPOINTS]
+    rows, draws = [], []
+    for m in ENDPOINTS:
+        row, row_draws = _row(m, base[base["method"] == m], always, boot)
+        rows.append(row | endpoint)
+        draws.append(row_draws)
     for pct, cells in sweep.items():
         swept = no_handshake(cells)
         for method in method_order(swept["method"]):
@@ -116,14 +146,23 @@ def frontier_table(point_cells: pd.DataFrame, sweep: dict, thresholds: dict, n_r
                 "attempted_infinite_mean": (np.nan if sweep_steps is None
                                             else infinite_load(sweep_steps[pct], method, len(own))),
             }
-            rows.append(_row(family(method), own, always, boot) | setting)
+            row, row_draws = _row(family(method), own, always, boot)
+            rows.append(row | setting)
+            draws.append(row_draws)
     table = pd.DataFrame(rows)[COLUMNS]
     rank = {m: i for i, m in enumerate(method_order(table["method"]))}
     ordered = table.assign(_rank=table["method"].map(rank)).sort_values(["_rank", "percentile"], kind="stable")
+    order = ordered.index.to_numpy()
+    columns = list(draws[0])
+    kept = FrontierDraws(
+        {c: np.array([draws[i][c][0] for i in order], dtype=float) for c in columns},
+        {c: np.array([draws[i][c][1] for i in order], dtype=float).reshape(len(order), -1) for c in columns},
+        len(boot.seeds),
+    )
     ordered = commit_columns(
         ordered, ["attempted_mean", "attempted_ci_low", "attempted_ci_high", "attempted_infinite_mean"], "count")
     ordered = commit_columns(ordered, [c for columns in ERROR_COLUMNS.values() for c in columns], "pct")
-    return ordered.drop(columns="_rank").reset_index(drop=True)
+    return ordered.drop(columns="_rank").reset_index(drop=True), kept
 
 
 def _curve(table: pd.DataFrame, method: str) -> pd.DataFrame:
