@@ -97,6 +97,7 @@ compute:
   blas_threads: 1
   cells_per_batch: 100      # cells per job (1 = one job per cell)
   job_budget: null          # at most this many cluster jobs for study and frontier (workflow/profiles/slurm: 400)
+  use_published: true       # read the study's published per-seed data (docs/data.md) instead of simulating it
 
 frontier:                   # `snakemake --cores 2 frontier`: thresholds swept at these points
   percentiles: [0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 95, 99, 100]   # 0: T = 0 (send all); 100: largest finite utility

@@ -350,3 +350,51 @@ def test_the_html_report_shows_its_results_with_captions(run, name, config, view
         assert caption in shown, (category, file)
         if file is not None:
             assert file in shown
+
+
+@pytest.fixture
+def published_tiny_study(tiny_study, tmp_path):
+    """A copy of the tiny study whose default point is published and whose cell files and
+    collected tables for that point are gone; (directory, the original collected tables' bytes)."""
+    cwd = tmp_path / "published"
+    shutil.copytree(tiny_study, cwd, symlinks=True)
+    root = cwd / STUDY_OUT / "default"
+    result = subprocess.run(["msgutil", "publish", *[a for c in STUDY[1:] for a in ("--config", c)],
+                             f"{STUDY_OUT}/default"], cwd=cwd, capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    original = {name: (root / "collected" / f"{name}.parquet").read_bytes() for name in ("cells", "steps")}
+    shutil.rmtree(root / "cells")
+    shutil.rmtree(root / "collected")
+    return cwd, original
+
+
+@pytest.mark.slow
+def test_a_published_point_regenerates_without_simulating_and_adding_a_seed_simulates_only_it(published_tiny_study):
+    cwd, original = published_tiny_study
+    root = cwd / STUDY_OUT / "default"
+    before = {p: p.read_bytes() for p in (root / "stats").iterdir()}
+    counts = planned_jobs(snakemake(cwd, "-n", "study", "frontier", "--cores", "2", *STUDY))
+    assert simulate_jobs(counts) == 0 and counts["collect"] == 1
+    snakemake(cwd, "study", "frontier", "--cores", "2", "--quiet", *STUDY)
+    assert {name: (root / "collected" / f"{name}.parquet").read_bytes() for name in original} == original
+    assert {p: p.read_bytes() for p in (root / "stats").iterdir()} == before
+    assert not (root / "cells").exists()
+    # one more seed at the published point: only that seed's cells are simulated
+    (cwd / "plan.yaml").write_text(yaml.safe_dump({"first_stage_seeds": 2, "points": {"default": 3}}))
+    (cwd / "stage.yaml").write_text(yaml.safe_dump({"study": {"second_stage": {"plan": "plan.yaml"}}}))
+    snakemake(cwd, "study", "frontier", "--cores", "2", "--quiet", *STUDY, "stage.yaml")
+    simulated = {int(p.stem.split(".")[0].removeprefix("seed")) for p in (root / "cells").rglob("*.json")}
+    assert simulated == {2}
+    cells = pd.read_parquet(root / "collected" / "cells.parquet")
+    published = pd.read_parquet(root / "published" / "cells.parquet")
+    assert sorted(cells["seed"].unique()) == [0, 1, 2]
+    pd.testing.assert_frame_equal(cells[cells["seed"] < 2].reset_index(drop=True), published)
+
+
+@pytest.mark.slow
+def test_published_data_from_another_configuration_fails_before_any_job(published_tiny_study):
+    cwd, _ = published_tiny_study
+    (cwd / "budget.yaml").write_text(yaml.safe_dump({"mission": {"budget": 6}}))
+    result = snakemake(cwd, "-n", "study", "--cores", "2", *STUDY, "budget.yaml", check=False)
+    assert result.returncode != 0
+    assert f"{STUDY_OUT}/default/published/cells.parquet: made with another configuration" in result.stderr + result.stdout

@@ -1,5 +1,6 @@
 """Command line: ``msgutil simulate`` runs one cell; ``msgutil plan-seeds`` writes the second
-stage's seeds per point; ``msgutil bench`` times the simulator."""
+stage's seeds per point; ``msgutil publish`` publishes output roots' per-seed data;
+``msgutil bench`` times the simulator."""
 
 from __future__ import annotations
 
@@ -112,6 +113,22 @@ def plan_seeds(args) -> int:
     return 0
 
 
+def publish(args) -> int:
+    """Publish the collected tables of finished output roots (``msgutil.experiment.published``)."""
+    from msgutil.experiment import published  # noqa: PLC0415 - `simulate` needs no pandas
+
+    config = config_mod.load(*(args.config or [DEFAULT_CONFIG]))
+    manifest = Path(config["study"]["dir"]) / published.MANIFEST
+    for root in args.roots:
+        try:
+            entry = published.publish(manifest, root.rstrip("/"))
+        except published.PublishedDataError as err:
+            raise SystemExit(f"error: {err}") from None
+        print(f"published {root}: {len(entry['seeds'])} seeds, {entry['cells']['rows']} cells, "
+              f"{entry['steps']['rows']} steps")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="msgutil", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -136,6 +153,11 @@ def build_parser() -> argparse.ArgumentParser:
                       help="run the plan at these study points only (the others keep study.seeds)")
     plan.add_argument("--out", default="config/second_stage.yaml")
     plan.set_defaults(func=plan_seeds)
+
+    pub = sub.add_parser("publish", help="publish output roots' collected per-seed data (docs/data.md)")
+    pub.add_argument("--config", action="append", help=f"config YAML, repeatable (default {DEFAULT_CONFIG})")
+    pub.add_argument("roots", nargs="+", metavar="ROOT", help="output roots of a finished run, e.g. results/study/default")
+    pub.set_defaults(func=publish)
 
     bench = sub.add_parser("bench", help="time the simulator; writes results/bench/bench.json and a summary")
     bench_mod.add_arguments(bench)

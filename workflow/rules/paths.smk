@@ -5,6 +5,15 @@
 import os
 
 from msgutil.config import ConfigError, output_path, raster_path
+from msgutil.experiment.published import (
+    MANIFEST,
+    PublishedDataError,
+    TABLES,
+    config_hash,
+    published_seeds,
+    table_path,
+    unpublished,
+)
 from msgutil.experiment.cells import (
     batches,
     budget_batch_sizes,
@@ -67,11 +76,56 @@ def gp_choice(wildcards):
     return [TEAM_CHOICE] if wildcards.root == TEAM_MATCHED_ROOT else []
 
 
-def cell_paths(root, suffix):
-    """Every cell output of a root in cells() order, whatever the batches (so the collected
-    tables do not depend on them), e.g. suffix '.json' -> [root/cells/<stem>.json, ...].
+PUBLISHED_MANIFEST = f"{STUDY_DIR}/{MANIFEST}"
+
+
+def method_sources(root):
+    """{user's method: its source hash} of a root's configuration."""
+    methods = ROOTS[root]["experiment"]["custom_methods"]
+    return {name: _source_hash(spec) for name, spec in methods.items()}
+
+
+def root_config_hash(root):
+    """The hash of a root's configuration that its published data records (config_hash)."""
+    return config_hash(ROOTS[root], method_sources(root))
+
+
+def published():
+    """{root: its published seeds} (msgutil.experiment.published) of the output roots but the
+    default replication's, {} with compute.use_published false. A listed file that is
+    missing, truncated or edited, or from another configuration, fails here, before any job.
     """
-    return [f"{root}/cells/{c.stem}{suffix}" for c in cells(ROOTS[root])]
+    if not config["compute"]["use_published"]:
+        return {}
+    roots = {
+        root: (ROOTS[root], method_sources(root)) for root in ROOTS if root != RESULTS
+    }
+    try:
+        return published_seeds(PUBLISHED_MANIFEST, roots)
+    except PublishedDataError as err:
+        raise WorkflowError(f"published data: {err}")
+
+
+PUBLISHED = published()
+# each root's configuration with the seeds it simulates: all but its published ones
+SIMULATED = {
+    root: unpublished(cfg, PUBLISHED[root]) if root in PUBLISHED else cfg
+    for root, cfg in ROOTS.items()
+}
+
+
+def published_tables(wildcards):
+    """A root's published cells and steps tables, [] if it has none."""
+    if wildcards.root not in PUBLISHED:
+        return []
+    return [table_path(wildcards.root, table) for table in TABLES]
+
+
+def cell_paths(root, suffix):
+    """Every cell output a root simulates, in cells() order, whatever the batches (so the
+    collected tables do not depend on them), e.g. suffix '.json' -> [root/cells/<stem>.json,
+    ...]; a root's published seeds have none."""
+    return [f"{root}/cells/{c.stem}{suffix}" for c in cells(SIMULATED[root])]
 
 
 def batch_config(root, batch):
@@ -126,7 +180,7 @@ def batch_sizes():
             [len(stage) for stage in stage_groups(cfg)],
             cfg["compute"]["cells_per_batch"],
         )
-        for root, cfg in ROOTS.items()
+        for root, cfg in SIMULATED.items()
         if root != RESULTS
     }
     try:
@@ -136,7 +190,7 @@ def batch_sizes():
 
 
 BATCH_SIZES = batch_sizes()
-BATCHES = {root: batches(cfg, BATCH_SIZES.get(root)) for root, cfg in ROOTS.items()}
+BATCHES = {root: batches(cfg, BATCH_SIZES.get(root)) for root, cfg in SIMULATED.items()}
 
 
 def batch_runtime(root):
@@ -201,6 +255,31 @@ def point_outputs(root):
         f"{root}/stats/handshake_seeds.json",
         f"{root}/stats/claims.csv",
         f"{root}/replication.md",
+    ]
+
+
+FRONTIER_FILES = [
+    "tables/frontier.csv",
+    "stats/frontier_comparisons.csv",
+    "stats/frontier_claims.csv",
+    "stats/frontier_paired.csv",
+    "stats/frontier_paired_loads.csv",
+    "stats/frontier_below_always.csv",
+]
+
+
+def reanalysis_outputs():
+    """The statistics that rest on published data alone: every published study point's
+    (point_outputs) and, where a frontier point and all its frontier roots are published,
+    its frontier's (FRONTIER_FILES)."""
+    points = [root for root in STUDY_ROOTS if root in PUBLISHED]
+    frontiers = [
+        root
+        for root in FRONTIER_POINTS
+        if root in PUBLISHED and all(r in PUBLISHED for r in frontier_of(root))
+    ]
+    return [out for root in points for out in point_outputs(root)] + [
+        f"{root}/{name}" for root in frontiers for name in FRONTIER_FILES
     ]
 
 

@@ -38,9 +38,11 @@ rule collect:
     input:
         json=lambda w: cell_paths(w.root, ".json"),
         steps=lambda w: cell_paths(w.root, ".steps.csv"),
+        published=published_tables,
     output:
         cells="{root}/collected/cells.parquet",
         steps="{root}/collected/steps.parquet",
+        provenance="{root}/collected/provenance.json",
     log:
         "{root}/logs/collect.log",
     conda:
@@ -48,5 +50,12 @@ rule collect:
     threads: BLAS_THREADS
     resources:
         mem_mb=2000,
+    params:
+        experiment=lambda w: (
+            {"experiment": ROOTS[w.root]["experiment"]}
+            if w.root in PUBLISHED
+            else None
+        ),
+        config_sha256=lambda w: root_config_hash(w.root),
     script:
         "../scripts/collect.py"

@@ -417,6 +417,13 @@ properties:
         type: [integer, "null"]
         minimum: 1
         default: null
+      use_published:
+        description: >
+          Use the published per-seed data that the study's manifest (<study.dir>/published.json)
+          lists: the cells of its seeds are read from <root>/published/ instead of simulated,
+          and only the other seeds are simulated. false simulates every cell.
+        type: boolean
+        default: true
   frontier:
     description: >
       The load-accuracy frontier (target `frontier`): at each study point named in points,

@@ -1,7 +1,7 @@
-"""The cell stages after simulation: collect every cell file into Parquet tables, and choose
-the paper-matched environment (from candidate scenes' Always cells) and the team-matched one
-(from candidate scenes and GP length scales' Always and Never cells). (The cell jobs
-themselves call ``msgutil.experiment.cells.simulate_batch``.)
+"""The cell stages after simulation: collect every cell file, and a root's published cells, into
+Parquet tables, and choose the paper-matched environment (from candidate scenes' Always
+cells) and the team-matched one (from candidate scenes and GP length scales' Always and
+Never cells). (The cell jobs themselves call ``msgutil.experiment.cells.simulate_batch``.)
 """
 
 from __future__ import annotations
@@ -10,18 +10,30 @@ import numpy as np
 import pandas as pd
 
 from msgutil.config import TEAM_METHODS
-from msgutil.experiment import collect as cell_files
-from msgutil.files import atomic_path, read_yaml, write_yaml
+from msgutil.experiment import cells as experiment_cells, collect as cell_files, published as published_data
+from msgutil.files import atomic_path, read_yaml, write_json, write_yaml
 from msgutil.numerics import commit
 from msgutil.stats import analysis
 
 
-def collect(json_paths, steps_paths, out_cells, out_steps) -> None:
-    """Collect every cell into Parquet tables (see ``msgutil.experiment.collect.collect``)."""
-    cells_df, steps_df = cell_files.collect(json_paths, steps_paths)
+def collect(json_paths, steps_paths, out_cells, out_steps, published=(), experiment: dict | None = None,
+            provenance: tuple | None = None) -> None:
+    """Collect every cell into Parquet tables (see ``msgutil.experiment.collect.collect``); with
+    ``published`` (a root's published cells and steps tables) those rows join the simulated
+    cells, in the order of ``cells(experiment)`` (the root's {"experiment": section}). With
+    ``provenance`` (JSON path, config hash) the tables' provenance, which ``msgutil publish``
+    records, is written beside them (``published.provenance``)."""
+    cells_df, steps_df = cell_files.collect(json_paths, steps_paths) if json_paths else (None, None)
+    if published:
+        tables = tuple(pd.read_parquet(path) for path in published)
+        simulated = (cells_df, steps_df) if json_paths else tuple(t.iloc[:0] for t in tables)
+        cells_df, steps_df = published_data.merge(tables, simulated, experiment_cells.cells(experiment))
     for frame, out in ((cells_df, out_cells), (steps_df, out_steps)):
         with atomic_path(out) as tmp:
             frame.to_parquet(tmp, index=False)
+    if provenance is not None:
+        path, config_sha256 = provenance
+        write_json(published_data.provenance(config_sha256, cells_df), path)
 
 
 def match_environment(grid: dict, cells_parquets, target: float, out_yaml) -> None:
