@@ -132,3 +132,24 @@ def test_the_frontier_draws_a_panel_per_reading_the_table_holds(tmp_path):
     assert set(frontier.ERROR_COLUMNS["field_mean"]) <= set(four.columns)
     heights = [imread(plots.frontier(t, tmp_path / name)[1]).shape[0] for name, t in (("two", two), ("four", four))]
     assert 1.8 < heights[1] / heights[0] < 2.2
+
+
+def test_sorted_edges_orders_the_edges_and_keeps_every_other_line():
+    from msgutil.stages.outputs import sorted_edges
+
+    nodes = 'digraph g {\n\t0[label = "all"];\n\t1[label = "field"];\n\t2[label = "scene"];\n'
+    ordered = sorted_edges(nodes + "\t2 -> 1\n\t10 -> 0\n\t1 -> 0\n}\n")
+    assert ordered == nodes + "\t1 -> 0\n\t2 -> 1\n\t10 -> 0\n}\n"  # numeric, not text, order
+    assert sorted_edges(ordered) == ordered
+
+
+def test_the_rule_graph_is_the_same_bytes_at_every_run(tmp_path):
+    """Snakemake writes the edges in set order, which changed between identical runs."""
+    from msgutil.stages.outputs import rulegraph_dot
+
+    root = Path(__file__).resolve().parents[1]
+    for name in ("a.dot", "b.dot"):
+        rulegraph_dot(root / "Snakefile", tmp_path / name)
+    text = (tmp_path / "a.dot").read_text()
+    assert (tmp_path / "b.dot").read_bytes() == (tmp_path / "a.dot").read_bytes()
+    assert text.count(" -> ") > 10 and '[label = "simulate_replication_0"' in text

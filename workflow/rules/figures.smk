@@ -1,7 +1,7 @@
 # Figures: one job draws every figure of the paper from the collected cells, apart from
 # the simulations, so a style change reruns no mission (and pays the plotting imports once).
 # Stages: figures (msgutil.stages.outputs.figure; msgutil.reports.plots); rulegraph_dot
-# (snakemake --rulegraph).
+# (msgutil.stages.outputs.rulegraph_dot: snakemake --rulegraph, its edges sorted).
 
 
 rule figures:
@@ -41,6 +41,5 @@ rule rulegraph_dot:
         mem_mb=1000,
     params:
         snakefile=workflow.main_snakefile,
-    shell:
-        "snakemake --snakefile {params.snakefile} --rulegraph --nolock "
-        "--quiet all > {output} 2> {log}"
+    script:
+        "../scripts/rulegraph_dot.py"

@@ -6,6 +6,9 @@ output paths) that a Snakemake script calls (see ``msgutil.stages.calibration`` 
 from __future__ import annotations
 
 import os
+import re
+import subprocess
+import sys
 from pathlib import Path
 
 from msgutil.jobs import lazy_import
@@ -146,6 +149,28 @@ def figure(name: str, inputs, stem, example: dict | None = None) -> None:
         plots.rulegraph(Path(inputs.dot).read_text(), stem)
     else:
         raise ValueError(f"unknown figure {name!r}")
+
+
+def rulegraph_dot(snakefile, out_dot) -> None:
+    """The rule graph of target all (``snakemake --rulegraph``) as DOT, with its edges in
+    ``sorted_edges`` order; Snakemake's own messages go to stderr (the job's log)."""
+    command = ["snakemake", "--snakefile", str(snakefile), "--rulegraph", "--nolock", "--quiet", "all"]
+    done = subprocess.run(command, capture_output=True, text=True)
+    sys.stderr.write(done.stderr)
+    if done.returncode:
+        raise RuntimeError(f"{' '.join(command)} exited with status {done.returncode}")
+    write_text(out_dot, sorted_edges(done.stdout))
+
+
+def sorted_edges(dot_text: str) -> str:
+    """DOT text with its edge lines ("a -> b") in numeric (a, b) order, every other line in
+    place: Snakemake writes the edges in the order of a set, which changes between runs, and
+    its nodes in a stable order."""
+    edge = re.compile(r"^\s*(\d+)\s*->\s*(\d+)")
+    lines = dot_text.splitlines(keepends=True)
+    edges = iter(sorted((line for line in lines if edge.match(line)),
+                        key=lambda line: tuple(map(int, edge.match(line).groups()))))
+    return "".join(next(edges) if edge.match(line) else line for line in lines)
 
 
 def replication_report(config: dict, inputs, raster, out_md) -> None:
