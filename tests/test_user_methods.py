@@ -1,5 +1,5 @@
 """A user's method that returns no utility, or raises, is refused: before any job by the
-probe on a small synthetic step (a ConfigError naming experiment.custom_methods.<name>),
+probe on a short synthetic mission (a ConfigError naming experiment.custom_methods.<name>),
 and at run time naming the method, the cell or calibration mission, the step and robot."""
 
 import textwrap
@@ -18,10 +18,10 @@ from test_pipeline import SMALL, snakemake, workdir
 ROOT = Path(__file__).resolve().parents[1]
 SMALL_FILES = (ROOT / "config/config.yaml", ROOT / "config/small.yaml")
 
-# step >= LATE: the step at which the "late" methods go wrong (the probe runs step 0)
+# step >= LATE: the step at which the "late" methods go wrong (the probe's mission ends at step 8)
 METHODS = textwrap.dedent('''\
     import math
-    LATE = 5
+    LATE = 10
 
     def negative(ctx, msg, own_before, mate):
         return -0.5
@@ -43,6 +43,9 @@ METHODS = textwrap.dedent('''\
 
     def infinite(ctx, msg, own_before, mate):
         return math.inf
+
+    def unbounded(ctx, msg, own_before, mate):
+        return math.inf if mate.model.n == 0 else 1.0
 
     def late_negative(ctx, msg, own_before, mate):
         return -1.0 if msg.step >= LATE else 1.0
@@ -85,20 +88,29 @@ def test_a_bad_method_is_a_config_error_naming_the_key_and_what_it_did(methods, 
     with pytest.raises(ConfigError) as caught:
         load("mine", attr)
     message = str(caught.value)
-    assert message.startswith("config key experiment.custom_methods.mine: tried on a small synthetic step")
+    assert message.startswith("config key experiment.custom_methods.mine: tried on a short synthetic mission")
     assert f"(bad_methods:{attr}) {says}" in message
     if attr == "raises":
         assert isinstance(caught.value.__cause__, KeyError)  # the method's own exception, kept
 
 
 def test_inf_is_a_utility_and_the_probe_is_fast(methods):
-    config = load("mine", "infinite")
-    assert config["experiment"]["custom_methods"] == {"mine": "bad_methods:infinite"}
+    config = load("mine", "unbounded")
+    assert config["experiment"]["custom_methods"] == {"mine": "bad_methods:unbounded"}
     from msgutil.sim.probe import check_methods
 
     start = time.perf_counter()
     check_methods(config)
-    assert time.perf_counter() - start < 0.05  # a few milliseconds, not a mission
+    assert time.perf_counter() - start < 0.5  # three 18-call missions: tens of ms idle, room for a loaded machine
+
+
+def test_a_method_that_returns_inf_for_every_message_is_refused(methods):
+    with pytest.raises(ConfigError) as caught:
+        load("mine", "infinite")
+    assert str(caught.value) == (
+        "config key experiment.custom_methods.mine (bad_methods:infinite): returned inf for every probed message "
+        "(18 calls of a short synthetic mission): it always sends, so it has no threshold to calibrate "
+        "(the built-in method always does just that)")
 
 
 def test_validate_alone_does_not_call_the_method(methods):
@@ -126,7 +138,7 @@ def test_at_run_time_the_error_names_the_cell_step_robot_and_method(methods, fie
         msgutil.run_one_mission(config, field, "mine", seed=1, quantile_set="quartiles", threshold=0.5)
     message = str(caught.value)
     assert message.startswith("cell quartiles/mine/no_handshake/seed1: method mine, ")
-    assert f", step 5 (robot 2): experiment.custom_methods.mine (bad_methods:{attr}) {says}" in message
+    assert f", step 10 (robot 1): experiment.custom_methods.mine (bad_methods:{attr}) {says}" in message
     if attr == "late_raises":
         assert isinstance(caught.value.__cause__, ZeroDivisionError)
         assert str(caught.value.__cause__) == "late division"
@@ -144,7 +156,7 @@ def test_in_calibration_the_error_names_the_calibration_mission_and_the_method(m
                               {"extrema": [0.9, 0.95, 0.99]}, [100], controls=["mine"], custom_methods=custom)
     message = str(caught.value)
     assert message.startswith("calibration mission (Always, quantile set extrema, calibration seed 100): method always")
-    assert "step 5 (robot 2): experiment.custom_methods.mine (bad_methods:late_nan) returned NaN" in message
+    assert "step 10 (robot 1): experiment.custom_methods.mine (bad_methods:late_nan) returned NaN" in message
 
 
 def test_a_users_method_without_its_threshold_says_which_threshold_is_missing():
@@ -156,7 +168,7 @@ def test_a_users_method_without_its_threshold_says_which_threshold_is_missing():
 
 
 def test_run_one_mission_without_the_threshold_of_a_users_method_names_it(methods, field):
-    config = load("mine", "infinite")
+    config = load("mine", "unbounded")
     with pytest.raises(ValueError, match="method 'mine' needs the 'mine' threshold; none was given"):
         msgutil.run_one_mission(config, field, "mine", seed=0)
 
@@ -177,6 +189,6 @@ def test_a_bad_method_stops_the_workflow_before_any_job(tmp_path, monkeypatch):
     result = snakemake(cwd, "--cores", "1", *SMALL, "bad.yaml", check=False)
     assert result.returncode != 0
     out = result.stdout + result.stderr
-    assert "invalid configuration: config key experiment.custom_methods.mine: tried on a small synthetic step" in out
+    assert "invalid configuration: config key experiment.custom_methods.mine: tried on a short synthetic mission" in out
     assert "(bad_methods:negative) returned -0.5, a negative utility" in out
     assert not (cwd / "results").exists()

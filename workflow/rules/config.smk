@@ -94,7 +94,7 @@ TEAM_CANDIDATE_ROOTS = {
 TEAM_MATCHED_ROOT = f"{STUDY_DIR}/{TEAM_MATCHED}"
 TEAM_CHOICE = f"{STUDY_DIR}/match_team/choice.yaml"
 
-# Users' methods are tried on a small synthetic step now, before any job (msgutil.sim.probe).
+# Users' methods are tried on a short synthetic mission now, before any job (msgutil.sim.probe).
 try:
     check_methods(*ROOTS.values())
 except ConfigError as err:

@@ -33,7 +33,11 @@ Two settings of distance-only exist for the frontier's dense control sweep only
   stream ``atom_control`` (``send_at_atom``); above T it sends as the paper's rule does.
 
 A user's method is named in config (``experiment.custom_methods: {short: module:attr}``);
-``load_method`` imports it (a class is instantiated with no arguments) and ``UserMethod``
+``load_method`` imports it and gives it a lifetime of one mission: a class is instantiated
+with no arguments and any other object deep-copied (``copy.deepcopy``; a function is
+itself), once per ``UserMethod``, which the simulator makes once per mission. State kept
+outside the object (a closure's cells, a generator, a module global) is not reset; the
+probe (``msgutil.sim.probe``) refuses a method whose utilities show it. ``UserMethod``
 is what the simulator calls: every u^j it returns is checked (a number, not NaN, not
 negative; ``inf`` means "send"), and a bad value or an exception raises ``MethodError``
 naming the method. ``source_hash`` is the hash of the code it runs, which the workflow
@@ -42,6 +46,7 @@ passes to the rules that call it, so that an edit reruns them.
 
 from __future__ import annotations
 
+import copy
 import hashlib
 import importlib.util
 import inspect
@@ -115,16 +120,30 @@ def family(name: str) -> str:
     return name
 
 
-def load_method(spec: str):
-    """The method a ``module:attr`` spec names; a class is instantiated with no arguments."""
-    obj = import_object(spec)
-    return obj() if isinstance(obj, type) else obj
-
-
 class MethodError(RuntimeError):
     """A user's method raised, or returned something that is no utility; the message names
     the method (``experiment.custom_methods.<name>`` and its spec), and the mission adds the
     cell, step and robot. An exception the method raised is the ``__cause__``."""
+
+
+def load_method(spec: str):
+    """A fresh copy of the method a ``module:attr`` spec names: a class instantiated with no
+    arguments, any other object deep-copied (a function is returned as it is). Raises
+    ``MethodError`` (without the method's name; ``UserMethod`` adds it) if that fails."""
+    obj = import_object(spec)
+    attr = spec.partition(":")[2]
+    if isinstance(obj, type):
+        try:
+            return obj()
+        except Exception as err:
+            raise MethodError(f"a class is instantiated without arguments for every mission, and {attr}() "
+                              f"raised {type(err).__name__}: {err}") from err
+    try:
+        return copy.deepcopy(obj)
+    except Exception as err:
+        raise MethodError(f"an instance is copied for every mission (copy.deepcopy), and copying {attr} raised "
+                          f"{type(err).__name__}: {err}; write the method as a class whose __init__ sets up "
+                          "its state (docs/extending.md, \"A method's state\")") from err
 
 
 class UserMethod:
@@ -134,7 +153,10 @@ class UserMethod:
 
     def __init__(self, name: str, spec: str):
         self.name, self.spec = name, spec
-        self.method = load_method(spec)
+        try:
+            self.method = load_method(spec)
+        except MethodError as err:
+            raise MethodError(f"{self.label}: {err}") from err.__cause__
         self.reads_beliefs = reads_beliefs(self.method)
         self.reads_quantiles = reads_quantiles(self.method)
         self.weighted = weighted(self.method)

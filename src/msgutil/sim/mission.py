@@ -212,7 +212,7 @@ def run_mission(
     atom = send_at_atom(method)
     lattice = Lattice(field.x_m, field.y_m, hyper)
     grid = grid_of(field, spec.distance_unit)
-    ctx = Context(grid, objective_class(quantiles, field.valid_points(), spec.objective_c), spec.tie_rtol, int(seed))
+    ctx = Context(grid, objective_class(quantiles, field.valid_points(), spec.objective_c), spec.tie_rtol, int(seed), spec.n_robots)
     if spec.reads_values and gp_class is not LatticeGP:
         raise ValueError(f"spec.reads_values needs gp_class LatticeGP, not {gp_class.__name__}")
     prior = (SampleMeanGP if spec.reads_values else gp_class)(lattice)

@@ -1,20 +1,37 @@
-"""Users' methods tried once on a small synthetic step, before any job runs.
+"""Users' methods tried on a short synthetic mission, before any job runs.
 
-``check_methods`` calls each method of ``experiment.custom_methods`` (``controls.UserMethod``)
-for two teammates of a 4 x 4 grid of 2 x 2 footprints: one the sender believes holds no
-data, one it believes holds a measurement. A value that is no utility (not a number, NaN,
-negative) or an exception is a ``ConfigError`` naming ``experiment.custom_methods.<name>``
-and what the method returned or raised. It takes a few milliseconds; the workflow calls
-it when it reads the configuration (every output root's), the Python API in
-``msgutil.load_config`` and ``msgutil simulate`` after loading theirs.
+``check_methods`` gives each method of ``experiment.custom_methods`` (``controls.UserMethod``)
+the calls of a short mission on a 4 x 4 grid of 2 x 2 footprints (``probe_mission``:
+PROBE_ROBOTS robots taking PROBE_ROUNDS turns each, every call for one teammate, believed
+to hold nothing or the teammate's own data), as a fresh copy each time, the way missions
+get it: mission A, another mission B, then A again. A ``ConfigError`` naming
+``experiment.custom_methods.<name>`` refuses a method that
+
+- cannot be made for a mission (a class that needs arguments, an instance that cannot be
+  deep-copied), raises, or returns something that is no utility (not a number, NaN, < 0);
+- returns other utilities on the second run of A: it keeps state from one mission to the
+  next outside its fresh copy, so its cells would depend on how the cells were batched;
+- returns inf for every probed message: it always sends, so no threshold can be calibrated.
+
+A method costing more than SLOW_MULTIPLE times the paper's Action per call on the same
+mission is warned about, with the time its calls alone project for a cell of the
+configuration. It all takes a few milliseconds; the workflow calls it when it reads the
+configuration (every output root's), the Python API in ``msgutil.load_config`` and
+``msgutil.load_run`` and ``msgutil simulate`` after loading theirs.
 
 A probe cannot prove a method right: one that fails only on some fields or steps still
-fails at run time, where the error names the cell, step and robot (``msgutil.sim.mission``).
+fails at run time, where the error names the cell, step and robot (``msgutil.sim.mission``),
+and state that changes its utilities only after more calls than the probe makes is not seen.
 """
 
 from __future__ import annotations
 
 import functools
+import math
+import time
+import warnings
+
+import numpy as np
 
 from msgutil.config import ConfigError
 from msgutil.data.field import synthetic
@@ -22,16 +39,20 @@ from msgutil.sim.controls import MethodError, UserMethod
 from msgutil.sim.gp import Hyper, Lattice, LatticeGP
 from msgutil.sim.objective import Objective
 from msgutil.sim.planner import Grid
-from msgutil.sim.utility import Context, Message, Teammate
+from msgutil.sim.utility import Context, Message, Teammate, action
 
 PROBE_GRID, PROBE_FOOTPRINT = 4, 2
+PROBE_ROBOTS, PROBE_ROUNDS = 3, 3  # steps 0 to 8
 PROBE_HYPER = Hyper(length_scale_m=8.0, signal_var=0.05, mean=0.5, noise_var=0.05**2)
+SLOW_MULTIPLE = 10  # a method costing more per call than this many Action calls is warned about
+STATE_ADVICE = ("write it as a class that sets up its state in __init__: every mission gets a fresh instance "
+                "(docs/extending.md, \"A method's state\")")
 
 
 @functools.cache
-def _scene():
-    """(field, grid, objective) of the probe: a synthetic field, cached per process."""
-    field = synthetic(PROBE_GRID, PROBE_FOOTPRINT, (16.0, 16.0), seed=0)
+def _scene(seed: int = 0):
+    """(field, grid, objective) of the probe: a synthetic field, cached per process and seed."""
+    field = synthetic(PROBE_GRID, PROBE_FOOTPRINT, (16.0, 16.0), seed=seed)
     grid = Grid(field.cell_valid, field.footprint, field.cell_centres("m"))
     return field, grid, Objective([0.1, 0.5, 0.9], field.valid_points(), 1e-6)
 
@@ -47,22 +68,93 @@ def probe_step():
     rows, cols = grid.points((1, 1))
     msg = Message(0, (1, 1), rows, cols, field.values[rows, cols], step=0)
     mates = [Teammate((2, 2), prior), Teammate((0, 1), own_before)]
-    return Context(grid, objective, 1e-9, seed=0), msg, own_before, mates
+    return Context(grid, objective, 1e-9, seed=0, n_robots=PROBE_ROBOTS), msg, own_before, mates
 
 
-def check_method(name: str, spec: str) -> None:
-    """ConfigError naming experiment.custom_methods.<name> if the method fails the probe."""
-    method = UserMethod(name, spec)
-    ctx, msg, own_before, mates = probe_step()
+def probe_mission(seed: int = 0) -> list[tuple]:
+    """The calls (ctx, msg, own_before, mate) of a short mission on the probe's field of
+    ``seed``: at step t robot i = t mod PROBE_ROBOTS measures a cell drawn from ``seed``, and
+    is asked about each teammate j in turn, believed to hold nothing or j's own data
+    (alternately); PROBE_ROBOTS * PROBE_ROUNDS * (PROBE_ROBOTS - 1) calls, fresh objects."""
+    field, grid, objective = _scene(seed)
+    ctx = Context(grid, objective, 1e-9, seed=seed, n_robots=PROBE_ROBOTS)
+    prior = LatticeGP(Lattice(field.x_m, field.y_m, PROBE_HYPER))
+    cells = [tuple(c) for c in np.argwhere(field.cell_valid).tolist()]  # (row, col) of ints, as a mission's
+    rng = np.random.default_rng(seed)
+    where = [cells[k] for k in rng.integers(len(cells), size=PROBE_ROBOTS)]
+    models = [prior] * PROBE_ROBOTS
+    calls = []
+    for t in range(PROBE_ROBOTS * PROBE_ROUNDS):
+        i = t % PROBE_ROBOTS
+        where[i] = cells[rng.integers(len(cells))]
+        rows, cols = grid.points(where[i])
+        msg = Message(i, where[i], rows, cols, field.values[rows, cols], step=t)
+        for j in (j for j in range(PROBE_ROBOTS) if j != i):
+            calls.append((ctx, msg, models[i], Teammate(where[j], models[j] if (t + j) % 2 else prior)))
+        models[i] = msg.added_to(models[i])
+    return calls
+
+
+def _replay(method, seed: int) -> tuple[list[float], float]:
+    """(utilities, seconds) of ``method`` (a fresh copy) over ``probe_mission(seed)``."""
+    calls = probe_mission(seed)
+    start = time.perf_counter()
+    values = [method(*call) for call in calls]
+    return values, time.perf_counter() - start
+
+
+@functools.cache
+def action_seconds_per_call() -> float:
+    """The paper's Action's time per call on the probe's mission (the fastest of three runs,
+    the first of which also warms up the process)."""
+    return min(_replay(action, 0)[1] for _ in range(3)) / len(probe_mission(0))
+
+
+def check_method(name: str, spec: str, calls_per_cell: int = 0) -> None:
+    """ConfigError naming experiment.custom_methods.<name> if the method fails the probe;
+    a warning if its calls alone project a cell of ``calls_per_cell`` calls past
+    SLOW_MULTIPLE times Action's cost."""
+    where = f"config key experiment.custom_methods.{name}"
     try:
-        for mate in mates:
-            method(ctx, msg, own_before, mate)
+        first, seconds = _replay(UserMethod(name, spec), 0)
+        _replay(UserMethod(name, spec), 1)
+        again, seconds_again = _replay(UserMethod(name, spec), 0)
     except MethodError as err:
-        where = f"config key experiment.custom_methods.{name}: tried on a small synthetic step before any job"
-        raise ConfigError(f"{where}, {err}") from err.__cause__
+        raise ConfigError(f"{where}: tried on a short synthetic mission before any job, {err}") from err.__cause__
+    label = f"{where} ({spec})"
+    if again != first:
+        k = next(k for k, pair in enumerate(zip(first, again)) if pair[0] != pair[1])
+        raise ConfigError(
+            f"{label}: replayed on the same short synthetic mission after another one, it returned other "
+            f"utilities (call {k}: {first[k]!r}, then {again[k]!r}): it keeps state from one mission to the next "
+            "outside a fresh copy of itself (in a closure, a generator, a default argument, a class attribute or "
+            f"a module global), so its cells would depend on compute.cells_per_batch, --cores and the order of "
+            f"the jobs; {STATE_ADVICE}")
+    if all(math.isinf(value) for value in first):
+        raise ConfigError(
+            f"{label}: returned inf for every probed message ({len(first)} calls of a short synthetic mission): "
+            "it always sends, so it has no threshold to calibrate (the built-in method always does just that)")
+    per_call, paper = min(seconds, seconds_again) / len(first), action_seconds_per_call()
+    if per_call > SLOW_MULTIPLE * paper:
+        warnings.warn(
+            f"{label}: {1e3 * per_call:.3g} ms per call on the probe's mission, {per_call / paper:.0f}x the "
+            f"paper's Action there ({1e3 * paper:.3g} ms; the warning is at {SLOW_MULTIPLE}x); a cell of this "
+            f"configuration calls it up to {calls_per_cell} times, so its calls alone project "
+            f"{calls_per_cell * per_call:.1f} s per cell", stacklevel=3)
+
+
+def calls_per_cell(config: dict) -> int:
+    """The most calls of a method in one cell: N robots x B steps x (N - 1) teammates."""
+    n = config["mission"]["n_robots"]
+    return n * config["mission"]["budget"] * (n - 1)
 
 
 def check_methods(*configs: dict) -> None:
-    """``check_method`` for every (name, spec) of the configurations' experiment.custom_methods, once each."""
-    for name, spec in dict.fromkeys(pair for cfg in configs for pair in cfg["experiment"]["custom_methods"].items()):
-        check_method(name, spec)
+    """``check_method`` for every (name, spec) of the configurations' experiment.custom_methods,
+    once each, with the most calls per cell of the configurations that hold it."""
+    calls: dict[tuple[str, str], int] = {}
+    for cfg in configs:
+        for pair in cfg["experiment"]["custom_methods"].items():
+            calls[pair] = max(calls.get(pair, 0), calls_per_cell(cfg))
+    for (name, spec), most in calls.items():
+        check_method(name, spec, most)

@@ -93,13 +93,15 @@ class Teammate(Knowledge):
 
 @dataclass(frozen=True)
 class Context:
-    """What every utility may use: geometry, the objective, the planner's tie tolerance and
-    the cell's seed (for a method's own ``msgutil.sim.streams`` stream)."""
+    """What every utility may use: geometry, the objective, the planner's tie tolerance, the
+    cell's seed (for a method's own ``msgutil.sim.streams`` stream) and the team size N
+    (mission.n_robots; None in a context made outside a mission)."""
 
     grid: Grid
     objective: Objective
     tie_rtol: float
     seed: int = 0
+    n_robots: int | None = None
 
 
 def reward(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
