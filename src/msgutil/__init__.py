@@ -12,9 +12,10 @@ The public Python API for notebooks (docs/api.md), imported lazily so that
 - ``run_one_mission(config, field, method, seed, ...)``: one simulated cell
   (``MissionResult``: ``summary`` and per-step ``steps``);
 - ``collect_cells(root)``: a run's cells (``<root>/cells/**/*.json``) as a DataFrame;
-- ``load_run(root, *paths, overrides=None)``: a finished run's configuration, field, fitted
-  GP hyperparameters and calibrated thresholds (``msgutil.experiment.runs.Run``), whose
-  ``run_one_mission`` reproduces the run's cells byte for byte.
+- ``load_run(root, *paths, overrides=None, current_code=False)``: a finished run's
+  configuration, field, fitted GP hyperparameters and calibrated thresholds
+  (``msgutil.experiment.runs.Run``), whose ``run_one_mission`` reproduces the run's cells
+  byte for byte; it refuses a run whose users' methods' code has changed since.
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ __all__ = ["__version__", "build_field", "collect_cells", "load_config", "load_r
 def load_config(*paths, overrides: dict | None = None) -> dict:
     """config/config.yaml (when no path is given) or the merged ``paths``, with ``overrides``
     merged on top, validated (ConfigError names a bad key); each user's method of
-    experiment.custom_methods is tried on a small synthetic step (``msgutil.sim.probe``)."""
+    experiment.custom_methods is tried on a short synthetic mission (``msgutil.sim.probe``)."""
     from msgutil import config
     from msgutil.sim.probe import check_methods
 
@@ -78,15 +79,17 @@ def run_one_mission(config: dict, field, method: str, seed: int, quantile_set: s
     return run_mission_for(config, field, hyper or hyper_from_config(config), threshold, cell)
 
 
-def load_run(root, *paths, overrides: dict | None = None):
+def load_run(root, *paths, overrides: dict | None = None, current_code: bool = False):
     """The finished pipeline run in ``root`` (an output root of the configuration ``paths``,
     default config/config.yaml, plus ``overrides``): a ``Run`` with ``config``, ``field``,
     ``hyper`` (calibration/gp.yaml), ``thresholds(quantile_set)``, ``threshold(method,
     quantile_set)`` and ``run_one_mission(method, seed, quantile_set, handshake)``, which
-    simulates a cell as the run's cell job did (the same summary and step log)."""
+    simulates a cell as the run's cell job did (the same summary and step log). A user's
+    method whose source is not the one the run recorded raises ``ChangedMethodError`` (a
+    ValueError naming it and both hashes), unless ``current_code`` asks for today's code."""
     from msgutil.experiment.runs import load_run as load
 
-    return load(root, *paths, overrides=overrides)
+    return load(root, *paths, overrides=overrides, current_code=current_code)
 
 
 def collect_cells(root):

@@ -8,6 +8,12 @@ calibrated thresholds (``calibration/thresholds.yaml``; a frontier root reads it
 point's field and GP and its own ``thresholds.yaml``, as ``workflow/rules/paths.smk``
 ``cell_sources``). ``Run.run_one_mission`` then simulates a cell as the pipeline did,
 so its summary and step log are the bytes of the pipeline's cell files.
+
+A run made with users' methods records the SHA-256 of each one's source
+(``method_sources`` in the calibration/thresholds.yaml of the root its field is read from,
+``msgutil.sim.controls.source_hash``). ``load_run`` refuses a run whose recorded hash is
+not the importable code's, naming the method and both hashes: it would simulate other
+cells than the run's. ``current_code=True`` accepts today's code instead.
 """
 
 from __future__ import annotations
@@ -18,6 +24,8 @@ from pathlib import Path
 from msgutil import config as config_mod
 from msgutil.data.field import Field
 from msgutil.experiment.cells import Cell, read_hyper, read_thresholds, run_mission_for
+from msgutil.files import read_yaml
+from msgutil.sim.controls import source_hash
 from msgutil.sim.gp import Hyper
 from msgutil.sim.mission import MissionResult
 from msgutil.sim.probe import check_methods
@@ -79,10 +87,31 @@ def _matches(root: Path, configured: str) -> bool:
     return root.parts[-len(configured.parts):] == configured.parts
 
 
-def load_run(root, *config_paths, overrides: dict | None = None) -> Run:
+class ChangedMethodError(ValueError):
+    """A user's method's source is not the one a run recorded (``check_sources``)."""
+
+
+def check_sources(config: dict, thresholds_yaml: Path) -> None:
+    """ChangedMethodError naming the first user's method of ``config`` whose source hash
+    today is not the one ``thresholds_yaml`` recorded under method_sources (or that it
+    recorded none for), with both hashes."""
+    recorded = read_yaml(thresholds_yaml).get("method_sources", {})
+    for name, spec in config["experiment"]["custom_methods"].items():
+        today, then = source_hash(spec), recorded.get(name, "none recorded")
+        if today != then:
+            raise ChangedMethodError(
+                f"experiment.custom_methods.{name} ({spec}): the run's cells were made with source SHA-256 {then} "
+                f"({thresholds_yaml}, method_sources) but the importable code's is {today}, so the cells simulated "
+                "now would differ from the run's; rerun the pipeline (it reruns what calls the method), restore that "
+                "code, or pass current_code=True to simulate with today's code")
+
+
+def load_run(root, *config_paths, overrides: dict | None = None, current_code: bool = False) -> Run:
     """The finished run in ``root``, made with the configuration ``config_paths`` (default
     config/config.yaml) plus ``overrides``: raises ValueError if ``root`` is none of its
-    output roots, FileNotFoundError if a file the cells read is missing."""
+    output roots, FileNotFoundError if a file the cells read is missing, and
+    ChangedMethodError (a ValueError) if a user's method's source is not the run's, unless
+    ``current_code``."""
     config = config_mod.load(*(config_paths or (config_mod.DEFAULT_CONFIG,)))
     if overrides:
         config = config_mod.validate(config_mod.deep_merge(config, overrides))
@@ -101,4 +130,6 @@ def load_run(root, *config_paths, overrides: dict | None = None) -> Run:
     for path in (source / "field/field.npz", source / "calibration/gp.yaml", thresholds):
         if not path.exists():
             raise FileNotFoundError(f"{path} not found: {root} is not a finished run (run the pipeline first)")
+    if not current_code:
+        check_sources(cfg, source / "calibration/thresholds.yaml")
     return Run(root, cfg, Field.load(source / "field/field.npz"), read_hyper(source / "calibration/gp.yaml"), thresholds)

@@ -64,8 +64,9 @@ def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None
     with runs: own) and, with thresholds.per_quantile_set, the same per quantile set under
     by_quantile_set; own_rounds records each fixed-point iteration. Every threshold a cell
     reads is snapped (``numerics.snap``); ``raw`` beside it holds the unsnapped values and
-    ``calibrated`` the unsnapped percentiles. The utilities CSV holds the Always-run
-    observations.
+    ``calibrated`` the unsnapped percentiles; with users' methods, method_sources holds the
+    hash of each one's source (experiment.custom_method_sources, which the workflow passes).
+    The utilities CSV holds the Always-run observations.
     """
     exp, th = config["experiment"], config["thresholds"]
     fld, hyper, spec = Field.load(field_npz), experiment.read_hyper(gp_yaml), MissionSpec.from_config(config)
@@ -88,6 +89,8 @@ def calibrate(config: dict, field_npz, gp_yaml, out_yaml, out_utilities) -> None
         "calibrated": calibrated,
         "observed_count": {name: int(len(v)) for name, v in all_sets.items()},
     }
+    if exp.get("custom_method_sources"):  # what load_run compares the importable code with
+        record["method_sources"] = dict(exp["custom_method_sources"])
 
     if th["per_quantile_set"]:
         record["by_quantile_set"] = {}
