@@ -3,6 +3,7 @@ mission, whatever the form, or the method is refused before any job; the probe's
 errors and its slow-method warning; load_run refuses a run whose method's code has changed."""
 
 import copy
+import re
 import textwrap
 import warnings
 
@@ -72,10 +73,15 @@ FORMS = textwrap.dedent('''\
 
 
     def slow(ctx, msg, own_before, mate):
-        import time
+        """The paper's Action, computed 30 times afresh: 30 times its cost, whatever the load."""
+        from dataclasses import replace
+        from weakref import WeakKeyDictionary
 
-        time.sleep(0.03)
-        return 1.0
+        from msgutil.sim.utility import Teammate, action
+
+        for _ in range(30):
+            value = action(ctx, replace(msg, _added=WeakKeyDictionary()), own_before, Teammate(mate.cell, mate.model))
+        return value
 ''')
 SPECS = {"class": "mypkg.bucket:TokenBucket", "instance": "mypkg.forms:instance"}
 
@@ -168,15 +174,18 @@ def test_a_method_that_cannot_be_made_for_a_mission_is_refused_naming_the_key(my
 
 
 def test_a_slow_method_is_warned_about_with_its_projected_cell_time(mypkg):
-    """0.03 s a call, 2 x 3 x 4 = 24 calls a small cell: at least 0.7 s of them."""
+    """30 Action calls a call; a small cell calls it up to 3 x 4 x 2 = 24 times."""
     with pytest.warns(UserWarning) as caught:
         load(slow="mypkg.forms:slow")
     (warning,) = [w for w in caught if "experiment.custom_methods.slow" in str(w.message)]
     message = str(warning.message)
-    assert message.startswith("config key experiment.custom_methods.slow (mypkg.forms:slow): ")
-    assert "the warning is at 10x); a cell of this configuration calls it up to 24 times, so its calls" in message
-    projected = float(message.rsplit("project ", 1)[1].removesuffix(" s per cell"))
-    assert 0.7 <= projected < 5
+    found = re.fullmatch(r"config key experiment.custom_methods.slow \(mypkg.forms:slow\): (\S+) ms per call on the "
+                         r"probe's mission, (\d+)x the paper's Action there \(\S+ ms; the warning is at 10x\); a cell of "
+                         r"this configuration calls it up to 24 times, so its calls alone project (\S+) s per cell",
+                         message)
+    per_call_ms, ratio, projected = float(found[1]), int(found[2]), float(found[3])
+    assert ratio >= 10
+    assert projected == pytest.approx(24 * per_call_ms / 1e3, rel=0.01, abs=0.05)  # printed to 3 digits and 0.1 s
 
 
 def test_a_fast_method_is_not_warned_about(mypkg):

@@ -32,6 +32,7 @@ import time
 import warnings
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from msgutil.config import ConfigError
 from msgutil.data.field import synthetic
@@ -96,18 +97,20 @@ def probe_mission(seed: int = 0) -> list[tuple]:
 
 
 def _replay(method, seed: int) -> tuple[list[float], float]:
-    """(utilities, seconds) of ``method`` (a fresh copy) over ``probe_mission(seed)``."""
+    """(utilities, seconds) of ``method`` (a fresh copy) over ``probe_mission(seed)``, with
+    one BLAS thread, as in a job (``msgutil.jobs``)."""
     calls = probe_mission(seed)
-    start = time.perf_counter()
-    values = [method(*call) for call in calls]
-    return values, time.perf_counter() - start
+    with threadpool_limits(1):
+        start = time.perf_counter()
+        values = [method(*call) for call in calls]
+        return values, time.perf_counter() - start
 
 
 @functools.cache
 def action_seconds_per_call() -> float:
-    """The paper's Action's time per call on the probe's mission (the fastest of three runs,
+    """The paper's Action's time per call on the probe's mission (the fastest of five runs,
     the first of which also warms up the process)."""
-    return min(_replay(action, 0)[1] for _ in range(3)) / len(probe_mission(0))
+    return min(_replay(action, 0)[1] for _ in range(5)) / len(probe_mission(0))
 
 
 def check_method(name: str, spec: str, calls_per_cell: int = 0) -> None:
@@ -140,7 +143,7 @@ def check_method(name: str, spec: str, calls_per_cell: int = 0) -> None:
             f"{label}: {1e3 * per_call:.3g} ms per call on the probe's mission, {per_call / paper:.0f}x the "
             f"paper's Action there ({1e3 * paper:.3g} ms; the warning is at {SLOW_MULTIPLE}x); a cell of this "
             f"configuration calls it up to {calls_per_cell} times, so its calls alone project "
-            f"{calls_per_cell * per_call:.1f} s per cell", stacklevel=3)
+            f"{calls_per_cell * per_call:.1f} s per cell")  # not attributed to the caller: a Snakefile has no __name__
 
 
 def calls_per_cell(config: dict) -> int:
