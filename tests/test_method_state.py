@@ -73,13 +73,13 @@ FORMS = textwrap.dedent('''\
 
 
     def slow(ctx, msg, own_before, mate):
-        """The paper's Action, computed 30 times afresh: 30 times its cost, whatever the load."""
+        """The paper's Action, computed 40 times afresh: 40 times its cost, whatever the load."""
         from dataclasses import replace
         from weakref import WeakKeyDictionary
 
         from msgutil.sim.utility import Teammate, action
 
-        for _ in range(30):
+        for _ in range(40):
             value = action(ctx, replace(msg, _added=WeakKeyDictionary()), own_before, Teammate(mate.cell, mate.model))
         return value
 ''')
@@ -174,7 +174,7 @@ def test_a_method_that_cannot_be_made_for_a_mission_is_refused_naming_the_key(my
 
 
 def test_a_slow_method_is_warned_about_with_its_projected_cell_time(mypkg):
-    """30 Action calls a call; a small cell calls it up to 3 x 4 x 2 = 24 times."""
+    """40 Action calls a call; a small cell calls it up to 3 x 4 x 2 = 24 times."""
     with pytest.warns(UserWarning) as caught:
         load(slow="mypkg.forms:slow")
     (warning,) = [w for w in caught if "experiment.custom_methods.slow" in str(w.message)]

@@ -14,8 +14,8 @@ get it: mission A, another mission B, then A again. A ``ConfigError`` naming
 - returns inf for every probed message: it always sends, so no threshold can be calibrated.
 
 A method costing more than SLOW_MULTIPLE times the paper's Action per call on the same
-mission is warned about, with the time its calls alone project for a cell of the
-configuration. It all takes a few milliseconds; the workflow calls it when it reads the
+mission (timed beside each of its runs, so under the same load) is warned about, with the time its calls alone project for a cell of the
+configuration. It takes tens of milliseconds; the workflow calls it when it reads the
 configuration (every output root's), the Python API in ``msgutil.load_config`` and
 ``msgutil.load_run`` and ``msgutil simulate`` after loading theirs.
 
@@ -72,27 +72,39 @@ def probe_step():
     return Context(grid, objective, 1e-9, seed=0, n_robots=PROBE_ROBOTS), msg, own_before, mates
 
 
-def probe_mission(seed: int = 0) -> list[tuple]:
-    """The calls (ctx, msg, own_before, mate) of a short mission on the probe's field of
-    ``seed``: at step t robot i = t mod PROBE_ROBOTS measures a cell drawn from ``seed``, and
-    is asked about each teammate j in turn, believed to hold nothing or j's own data
-    (alternately); PROBE_ROBOTS * PROBE_ROUNDS * (PROBE_ROBOTS - 1) calls, fresh objects."""
+@functools.cache
+def _plan(seed: int):
+    """(ctx, turns) of ``probe_mission(seed)``: each turn (msg fields, own model before,
+    [(teammate's cell, believed model)]); models are immutable, so they are built once."""
     field, grid, objective = _scene(seed)
-    ctx = Context(grid, objective, 1e-9, seed=seed, n_robots=PROBE_ROBOTS)
     prior = LatticeGP(Lattice(field.x_m, field.y_m, PROBE_HYPER))
     cells = [tuple(c) for c in np.argwhere(field.cell_valid).tolist()]  # (row, col) of ints, as a mission's
     rng = np.random.default_rng(seed)
     where = [cells[k] for k in rng.integers(len(cells), size=PROBE_ROBOTS)]
     models = [prior] * PROBE_ROBOTS
-    calls = []
+    turns = []
     for t in range(PROBE_ROBOTS * PROBE_ROUNDS):
         i = t % PROBE_ROBOTS
         where[i] = cells[rng.integers(len(cells))]
         rows, cols = grid.points(where[i])
-        msg = Message(i, where[i], rows, cols, field.values[rows, cols], step=t)
-        for j in (j for j in range(PROBE_ROBOTS) if j != i):
-            calls.append((ctx, msg, models[i], Teammate(where[j], models[j] if (t + j) % 2 else prior)))
-        models[i] = msg.added_to(models[i])
+        fields = (i, where[i], rows, cols, field.values[rows, cols], t)
+        beliefs = [(where[j], models[j] if (t + j) % 2 else prior) for j in range(PROBE_ROBOTS) if j != i]
+        turns.append((fields, models[i], beliefs))
+        models[i] = models[i].extend(rows, cols, field.values[rows, cols])
+    return Context(grid, objective, 1e-9, seed=seed, n_robots=PROBE_ROBOTS), turns
+
+
+def probe_mission(seed: int = 0) -> list[tuple]:
+    """The calls (ctx, msg, own_before, mate) of a short mission on the probe's field of
+    ``seed``: at step t robot i = t mod PROBE_ROBOTS measures a cell drawn from ``seed``, and
+    is asked about each teammate j in turn, believed to hold nothing or j's own data
+    (alternately); PROBE_ROBOTS * PROBE_ROUNDS * (PROBE_ROBOTS - 1) calls, with a fresh
+    message and teammates at each call of this function."""
+    ctx, turns = _plan(seed)
+    calls = []
+    for fields, own_before, beliefs in turns:
+        msg = Message(*fields)
+        calls += [(ctx, msg, own_before, Teammate(cell, model)) for cell, model in beliefs]
     return calls
 
 
@@ -106,24 +118,19 @@ def _replay(method, seed: int) -> tuple[list[float], float]:
         return values, time.perf_counter() - start
 
 
-@functools.cache
-def action_seconds_per_call() -> float:
-    """The paper's Action's time per call on the probe's mission (the fastest of five runs,
-    the first of which also warms up the process)."""
-    return min(_replay(action, 0)[1] for _ in range(5)) / len(probe_mission(0))
-
-
 def check_method(name: str, spec: str, calls_per_cell: int = 0) -> None:
     """ConfigError naming experiment.custom_methods.<name> if the method fails the probe;
     a warning if its calls alone project a cell of ``calls_per_cell`` calls past
     SLOW_MULTIPLE times Action's cost."""
     where = f"config key experiment.custom_methods.{name}"
+    runs, paper = [], []  # (utilities, seconds) of A, B, A; the paper's Action's seconds beside each
     try:
-        first, seconds = _replay(UserMethod(name, spec), 0)
-        _replay(UserMethod(name, spec), 1)
-        again, seconds_again = _replay(UserMethod(name, spec), 0)
+        for seed in (0, 1, 0):
+            runs.append(_replay(UserMethod(name, spec), seed))
+            paper.append(_replay(action, seed)[1])  # under the same load as the method's run
     except MethodError as err:
         raise ConfigError(f"{where}: tried on a short synthetic mission before any job, {err}") from err.__cause__
+    (first, seconds), _, (again, seconds_again) = runs
     label = f"{where} ({spec})"
     if again != first:
         k = next(k for k, pair in enumerate(zip(first, again)) if pair[0] != pair[1])
@@ -137,7 +144,7 @@ def check_method(name: str, spec: str, calls_per_cell: int = 0) -> None:
         raise ConfigError(
             f"{label}: returned inf for every probed message ({len(first)} calls of a short synthetic mission): "
             "it always sends, so it has no threshold to calibrate (the built-in method always does just that)")
-    per_call, paper = min(seconds, seconds_again) / len(first), action_seconds_per_call()
+    per_call, paper = min(seconds, seconds_again) / len(first), min(paper) / len(first)
     if per_call > SLOW_MULTIPLE * paper:
         warnings.warn(
             f"{label}: {1e3 * per_call:.3g} ms per call on the probe's mission, {per_call / paper:.0f}x the "
