@@ -30,6 +30,9 @@ for _root in CELL_RULE_ROOTS:
             params:
                 config=batch_config(_root, _cells),
                 cells=[c.stem for c in _cells],
+                # what the root's outputs read of the utilities in its step logs: a frontier
+                # table reads which messages had infinite U (msgutil.stats.frontier)
+                evaluate="infinite" if _root in FRONTIERS else "decision",
             script:
                 "../scripts/simulate.py"
 

@@ -10,4 +10,5 @@ with job(snakemake.log[0], snakemake.threads):
         [cells.cell_from_stem(stem) for stem in snakemake.params.cells],
         snakemake.output.json,
         snakemake.output.steps,
+        evaluate=snakemake.params.evaluate,
     )

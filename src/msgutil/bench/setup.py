@@ -126,11 +126,12 @@ def load_setup(tiny: bool, config_paths, field_path, gp_path, thresholds_path) -
 
 
 def run_fast(setup: Setup, method: str, config: dict | None = None):
-    """(seconds, MissionResult) of one fast cell."""
+    """(seconds, MissionResult) of one fast cell, as the workflow simulates a cell of the default
+    replication: computing only the utilities its decisions need (``evaluate="decision"``)."""
     cell = experiment.Cell(method, QUANTILE_SET, SEED, False)
     t0 = time.perf_counter()
     result = experiment.run_mission_for(config or setup.config, setup.field, setup.hyper,
-                                        setup.threshold(method), cell)
+                                        setup.threshold(method), cell, evaluate="decision")
     return time.perf_counter() - t0, result
 
 

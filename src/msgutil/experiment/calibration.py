@@ -209,9 +209,11 @@ def own_run_utilities(
 ) -> np.ndarray:
     """(m,) finite utilities a method observes deciding with threshold T on its own missions,
     one per (quantile set, calibration seed), pooled (``step_utilities``)."""
+    evaluate = "infinite" if statistic == "expected" else "all"  # what step_utilities reads: finite U, or every u^j
     return np.concatenate(
         [
-            step_utilities(run_mission(field, hyper, spec, method, quantiles, seed, threshold=threshold).steps, statistic)
+            step_utilities(run_mission(field, hyper, spec, method, quantiles, seed, threshold=threshold,
+                                       evaluate=evaluate).steps, statistic)
             for quantiles in quantile_sets.values()
             for seed in seeds
         ]

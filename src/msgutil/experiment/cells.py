@@ -165,13 +165,15 @@ def read_thresholds(path, quantile_set: str | None = None) -> dict:
 
 
 def run_mission_for(config: dict, field: Field, hyper: Hyper, threshold: float, cell: Cell,
-                    keep_state: bool = False) -> MissionResult:
-    """Simulate one cell with the given hyperparameters and message threshold T."""
+                    keep_state: bool = False, evaluate: str = "all") -> MissionResult:
+    """Simulate one cell with the given hyperparameters and message threshold T; ``evaluate``:
+    which of the method's utilities the caller reads (``msgutil.sim.mission.run_mission``)."""
     quantiles = config["experiment"]["quantile_sets"][cell.quantile_set]
     spec = MissionSpec.from_config(config)
     try:
         result = run_mission(field, hyper, spec, cell.method, quantiles, cell.seed, cell.handshake, threshold,
-                             custom_methods=config["experiment"].get("custom_methods"), keep_state=keep_state)
+                             custom_methods=config["experiment"].get("custom_methods"), keep_state=keep_state,
+                             evaluate=evaluate)
     except NumericalError as err:
         raise NumericalError(f"cell {cell.stem}: {err}") from None
     except MethodError as err:
@@ -186,10 +188,13 @@ def run_cell(config: dict, field: Field, hyper: Hyper, thresholds: dict, cell: C
 
 
 def simulate_batch(config: dict, field_npz, gp_yaml, thresholds_yaml, batch: list[Cell], out_jsons, out_steps,
-                   share: bool = True) -> None:
+                   share: bool = True, evaluate: str = "all") -> None:
     """The pipeline's simulate stage: run a batch of cells from the calibration files and write
     each; of the cells that share a trajectory (``sharing``) one is simulated and the others
-    derived (share=False simulates every cell, which tests compare against)."""
+    derived (share=False simulates every cell, which tests compare against). ``evaluate``:
+    what the root's outputs read of each method's own utilities in the step logs
+    (``msgutil.sim.mission.run_mission``; the workflow passes "infinite" for a frontier root,
+    whose table reads which messages had infinite U, and "decision" for every other root)."""
     fld, hyper = Field.load(field_npz), read_hyper(gp_yaml)
     thresholds = {q: read_thresholds(thresholds_yaml, q) for q in {cell.quantile_set for cell in batch}}
     outputs = dict(zip(batch, zip(out_jsons, out_steps, strict=True)))
@@ -200,7 +205,8 @@ def simulate_batch(config: dict, field_npz, gp_yaml, thresholds_yaml, batch: lis
     custom = config["experiment"].get("custom_methods")  # a batch's config holds only its cells' methods
     plan_reads_values = MissionSpec.from_config(config).reads_values
     for group in sharing.groups(batch, custom, threshold_of, plan_reads_values) if share else [[cell] for cell in batch]:
-        source = run_mission_for(config, fld, hyper, threshold_of(group[0]), group[0], keep_state=len(group) > 1)
+        source = run_mission_for(config, fld, hyper, threshold_of(group[0]), group[0], keep_state=len(group) > 1,
+                                 evaluate=evaluate)
         for cell, result in sharing.derive(source, group, config["experiment"]["quantile_sets"], fld, hyper):
             write_cell(result, *outputs[cell])
 

@@ -22,7 +22,8 @@ from msgutil.sim.network import delivered, p_estimated
 from msgutil.sim.objective import Objective
 from msgutil.sim.planner import Grid, plan
 from msgutil.sim.streams import stream
-from msgutil.sim.utility import Context, Knowledge, Message, Teammate, decide, expected_utility, get_utility, threshold_for
+from msgutil.sim.utility import (EVALUATE, Context, Knowledge, Message, Teammate, decide_lazily, expected_utility,
+                                 get_utility, threshold_for)
 
 MAX_LAUNCH_DRAWS = 10_000
 
@@ -179,6 +180,7 @@ def run_mission(
     utilities: Mapping | None = None,
     custom_methods: Mapping | None = None,
     keep_state: bool = False,
+    evaluate: str = "all",
 ) -> MissionResult:
     """Simulate one cell.
 
@@ -199,7 +201,20 @@ def run_mission(
     custom_methods ({name: 'module:attr'}, config experiment.custom_methods) names
     users' own methods; keep_state keeps the final robots and the first-hand
     measurements in the result.
+
+    evaluate (``msgutil.sim.utility.EVALUATE``) says what the caller reads of the deciding
+    method's utilities, and so which of them are computed (``decide_lazily``): "all"
+    (every u_<j> and U), "infinite" (U exactly where it is finite, and whether it is
+    infinite) or "decision" (only what the decision needs: U is NaN where the utilities
+    computed already prove U >= T). A u_<j> that was not computed is NaN in the step log,
+    as is U where it is not known; a distance_a<..> setting, whose rule reads U = T,
+    computes at least "infinite". The paths, counts, decisions and RMSE do not depend on
+    it: a call that is skipped leaves behind what the built-in utilities' calls would
+    have (``skip_effects``), so every later model is built as it would have been. The
+    recorded utilities (``record``) are always computed for every teammate.
     """
+    if evaluate not in EVALUATE:
+        raise ValueError(f"evaluate must be one of {', '.join(EVALUATE)}, not {evaluate!r}")
     if utilities is None:
         def lookup(name):
             return get_utility(name, custom_methods)
@@ -210,6 +225,9 @@ def run_mission(
         threshold = threshold_for(method, {}, custom_methods or ())
     recorded = {name: lookup(name) for name in record}
     atom = send_at_atom(method)
+    if atom is not None and evaluate == "decision":  # the atom's rule reads U == T
+        evaluate = "infinite"
+    skip_effects = getattr(utility, "skip_effects", None)
     lattice = Lattice(field.x_m, field.y_m, hyper)
     grid = grid_of(field, spec.distance_unit)
     ctx = Context(grid, objective_class(quantiles, field.valid_points(), spec.objective_c), spec.tie_rtol, int(seed))
@@ -242,9 +260,14 @@ def run_mission(
 
             mates = sorted(me.mates)
             p_est = np.array([p_estimated(grid.distance(me.cell, me.mates[j].cell), spec.eta, spec.radius_m) for j in mates])
-            u = np.array([utility(ctx, msg, me.model, me.mates[j]) for j in mates])
-            expected = expected_utility(u, p_est if weighted(utility) else np.ones_like(p_est)) if mates else 0.0
-            send = bool(mates) and decide(expected, threshold)
+            if mates:
+                u, expected, send = decide_lazily(lambda k: utility(ctx, msg, me.model, me.mates[mates[k]]),
+                                                  p_est if weighted(utility) else np.ones_like(p_est), threshold, evaluate)
+                if skip_effects is not None:
+                    for k in np.flatnonzero(np.isnan(u)).tolist():
+                        skip_effects(ctx, msg, me.model, me.mates[mates[k]])
+            else:
+                u, expected, send = np.zeros(0), 0.0, False
             if send and atom is not None and expected == threshold:  # distance at its atom: send with probability s
                 send = bool(stream(seed, "atom_control", t, i).random() < atom)
             row = {"step": t, "robot": i, "row": me.cell[0], "col": me.cell[1]}

@@ -117,16 +117,45 @@ def action(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) ->
     """
     if mate.model.n == 0:
         return math.inf
-    without = mate.greedy_moves(ctx)
-    with_msg = best_moves(msg.added_to(mate.model), mate.cell, ctx.grid, ctx.objective, ctx.tie_rtol)
-    if without != with_msg:
+    if _moves_change(ctx, msg, mate):
         return math.inf
     return reward(ctx, msg, own_before, mate)
+
+
+def _moves_change(ctx: Context, msg: Message, mate: Teammate) -> bool:
+    """Whether j's tied-best greedy moves from g^j differ with the message (``action``)."""
+    without = mate.greedy_moves(ctx)
+    with_msg = best_moves(msg.added_to(mate.model), mate.cell, ctx.grid, ctx.objective, ctx.tie_rtol)
+    return without != with_msg
 
 
 def ego_reward(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
     """eq. 9: the reward i itself got, f(X; Y, GP^i) with GP^i before the new data."""
     return ctx.objective.value(own_before, msg.added_to(own_before), msg.rows, msg.cols)
+
+
+# What a call of a utility leaves behind besides its value (``skip_effects``, run in its place
+# where ``decide_lazily`` skips it): the models it builds and the L^-1 K(X, P) it memoises on
+# them, which later models derive theirs from. Their last bits depend on which point sets are
+# solved together, so a skipped call must build the same ones, in the same order, for every
+# later value to be bit for bit the one that evaluating every utility gives. What it leaves out
+# is the objective f (the posterior means, the KDE, the variance term), which memoises only
+# pure functions of a model.
+def _skip_reward(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> None:
+    if mate.model.n:
+        msg.added_to(mate.model)
+
+
+def _skip_action(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> None:
+    if mate.model.n:
+        _moves_change(ctx, msg, mate)
+
+
+def _skip_ego_reward(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> None:
+    msg.added_to(own_before)
+
+
+reward.skip_effects, action.skip_effects, ego_reward.skip_effects = _skip_reward, _skip_action, _skip_ego_reward
 
 
 def always(ctx: Context, msg: Message, own_before: LatticeGP, mate: Teammate) -> float:
@@ -205,13 +234,80 @@ def expected_utility(utilities: np.ndarray, p_est: np.ndarray) -> float:
     """eq. 12: U = sum_j p_est(j) u^j / (N - 1) over the N - 1 teammates; inf if any u^j is inf.
 
     A NaN u^j raises NumericalError: it would otherwise compare false and silently not send.
+    So does a negative one: every utility is >= 0 (eq. 7-11; a user's method is checked,
+    ``controls.check_value``), which ``decide_lazily`` relies on.
     """
     utilities = np.asarray(utilities, dtype=float)
     if np.isnan(utilities).any():
         raise NumericalError(f"utility: NaN utility for teammate(s) at positions {np.flatnonzero(np.isnan(utilities)).tolist()}")
+    if (utilities < 0).any():
+        raise NumericalError(f"utility: negative utility for teammate(s) at positions {np.flatnonzero(utilities < 0).tolist()}")
     if np.isinf(utilities).any():
         return math.inf
     return float(np.dot(p_est, utilities) / len(utilities))
+
+
+# What a mission's outputs read of the deciding method's utilities (``decide_lazily``), from
+# least to most: the decision only; whether U is infinite, and U where it is finite; every u^j.
+EVALUATE = ("decision", "infinite", "all")
+# U below this (and above 0) is not bounded by relative rounding errors (subnormal products).
+_LAZY_TINY = 1e-290
+
+
+def decide_lazily(evaluate_one, weights: np.ndarray, threshold: float, evaluate: str = "all"):
+    """(u (n,), U, send): eq. 12 and the decision ``decide(U, T)`` for n >= 1 teammates, calling
+    ``evaluate_one(k)`` for u^k only until what ``evaluate`` asks for is known.
+
+    ``evaluate`` (``EVALUATE``): "all" calls it for every k, and u, U and send are those of
+    ``expected_utility`` and ``decide``. "infinite" stops at the first infinite u^k (then U
+    is inf and the message is sent, as any infinite u^j makes it). "decision" stops there
+    too, and also as soon as the utilities so far prove U >= T: every u^j >= 0 and every
+    weight >= 0, so the u^j not yet known add nothing below, and the bound ``lower`` that
+    the known ones give is at most the U that ``expected_utility`` would compute over all
+    of them in any summation order (``_lower_bound``). A u^k not evaluated is NaN in u;
+    U is NaN where it is not known (stopped on the bound). With T <= 0 the decision is
+    known before any u^k: U >= 0 >= T. An evaluated u^k that is NaN or negative raises
+    NumericalError, as in ``expected_utility``; one that was not evaluated is not seen.
+    """
+    n = len(weights)
+    u = np.full(n, math.nan)
+    lazy_bound = evaluate == "decision" and bool((weights >= 0).all()) and not math.isnan(threshold)
+    if evaluate not in EVALUATE:
+        raise ValueError(f"evaluate must be one of {', '.join(EVALUATE)}, not {evaluate!r}")
+    if lazy_bound and threshold <= 0:
+        return u, math.nan, decide(0.0, threshold)
+    bound_ok = lazy_bound and not (0 < threshold < _LAZY_TINY)
+    for k in range(n):
+        value = float(evaluate_one(k))
+        u[k] = value
+        if math.isnan(value) or value < 0:
+            expected_utility(u[:k + 1], weights[:k + 1])  # raises, naming the position
+        if evaluate == "all":
+            continue
+        if math.isinf(value):
+            return u, math.inf, decide(math.inf, threshold)
+        if bound_ok and k < n - 1 and _lower_bound(u[:k + 1], weights[:k + 1], n) >= threshold:
+            return u, math.nan, True
+    expected = expected_utility(u, weights)
+    return u, expected, decide(expected, threshold)
+
+
+def _lower_bound(known: np.ndarray, weights: np.ndarray, n: int) -> float:
+    """A lower bound on ``expected_utility`` of n >= len(known) utilities whose first ones are
+    ``known`` (finite, >= 0) and the rest >= 0, with weights >= 0, whatever the order in which
+    ``np.dot`` sums.
+
+    With u = 2^-53, the exact partial sum P of the known w_k u^k is at most the exact full
+    sum S. np.dot computes S as some sum of n products, with or without fused multiply-adds,
+    so its result is >= (1 - g) S with g = n u / (1 - n u), and the division by n takes off
+    at most another factor (1 - u): U >= (1 - u)(1 - g) S / n. Here fsum of the rounded
+    products is <= (1 + u)^2 P, and the factor and the division by n add at most (1 + u)^2:
+    the bound is <= (1 + u)^4 (1 - 8 (n + 8) u) P / n, below U for every n (about
+    1 - (8 n + 60) u against 1 - (n + 1) u). Valid while no product is subnormal: the caller
+    uses it only for T = 0 or T >= 1e-290.
+    """
+    partial = math.fsum((weights * known).tolist())
+    return partial * (1.0 - (n + 8) * 2.0 ** -50) / n
 
 
 def decide(expected: float, threshold: float) -> bool:
