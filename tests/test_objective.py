@@ -9,6 +9,7 @@ from numpy.testing import assert_allclose, assert_array_equal
 from scipy.stats import norm
 
 from conftest import SIM_HYPER, corner_invalid, make_field
+from msgutil.sim import kernels, objective
 from msgutil.sim.gp import Lattice, LatticeGP, SampleMeanGP
 from msgutil.sim.mission import grid_of
 from msgutil.sim.objective import EXP_TINY_BELOW, INV_SQRT_2PI, Objective, _quantiles, _std_ddof1, quantile_se
@@ -332,3 +333,67 @@ def test_planning_reads_values_under_the_sample_mean_prior(scene):
     after = best_moves(models[SampleMeanGP], (3, 4), grid, objective, 1e-9)
     assert before == [(2, 4), (4, 4)] and after != before and len(after) == 1
     assert after[0] == candidates[int(np.argmax(scores))]
+
+
+# --- the windowed KDE -----------------------------------------------------------------------------
+
+def _direct(at, values, bandwidth):
+    return np.exp(kernels.kde_exponents(at, values, bandwidth)).sum()
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_the_windowed_kernel_sum_equals_the_whole_array_sum(seed):
+    """Posterior-mean-like values (most of them one common value), quantiles inside and at the
+    edges: the windowed sum has the whole-array sum's bits, with and without the common hint."""
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(100, 20000))
+    values = rng.normal(0.3, 0.05, n)
+    values[rng.random(n) < 0.55] = 0.3
+    values[: int(rng.integers(0, 5))] = rng.normal(0.3, 2.0)  # outliers give tiny terms
+    h = np.std(values, ddof=1) * n ** -0.2
+    for at in [*np.quantile(values, [0.01, 0.5, 0.9, 0.99]), values.max(), values.min(), 0.3]:
+        for common in (0.3, math.nan, float(values[-1])):
+            assert objective._kernel_sum(float(at), values, h, common) == _direct(float(at), values, h)
+
+
+def test_the_fall_back_computes_the_tiny_terms_when_the_bounds_disagree(monkeypatch):
+    """999 zeros and a one at the 0.9993 quantile: every term's exponent is below the window, so the
+    bounds disagree and the fall-back computes the terms; its bits are the whole-array sum's."""
+    used = []
+    real = objective.kde_tiny_terms
+    monkeypatch.setattr(objective, "kde_tiny_terms", lambda *a: used.append(1) or real(*a))
+    values = np.r_[np.zeros(999), 1.0]
+    h = np.std(values, ddof=1) * len(values) ** -0.2
+    for q, common in [(0.9993, 0.0), (0.99929, math.nan), (0.9995, 0.0)]:
+        at = float(np.quantile(values, q))
+        assert objective._kernel_sum(at, values, h, common) == _direct(at, values, h)
+    assert used
+
+
+def test_kde_window_classes_and_terms():
+    values = np.array([0.0, 1.0, 0.0, 50.0, np.nan, 0.5])
+    exps, classes, tiny = kernels.kde_window(0.2, values, 0.1, 0.0, -80.0)
+    assert classes.tolist() == [1, 0, 1, 2, 0, 0] and tiny == 1
+    w = kernels.kde_exponents(0.2, values, 0.1)
+    assert_array_equal(exps, np.r_[w[[1, 4, 5]], w[0]])
+    e = np.exp(exps)
+    terms = kernels.kde_terms(classes, e, 7.0)
+    assert_array_equal(terms, np.r_[e[3], e[0], e[3], 7.0, e[1], e[2]])
+    full = kernels.kde_tiny_terms(0.2, values, 0.1, classes, e)
+    assert_array_equal(full, np.exp(w))
+
+
+@pytest.mark.parametrize("n", [1, 3, 7, 8, 9, 15, 16, 17, 31, 33, 127, 129, 1000])
+def test_numpys_exp_of_an_element_does_not_depend_on_its_place(n):
+    """What the windowed KDE rests on, checked on this machine's numpy: exp of a contiguous array
+    gives each element what exp of any other contiguous array holding it gives (heads, tails,
+    offsets, in place or not)."""
+    rng = np.random.default_rng(n)
+    w = -np.abs(rng.normal(0, 30, 4 * n + 11))
+    full = np.exp(w)
+    for start in range(0, 9):
+        part = w[start:start + n].copy()
+        assert_array_equal(np.exp(part), full[start:start + n])
+        np.exp(part, out=part)
+        assert_array_equal(part, full[start:start + n])
+    assert_array_equal(np.exp(w[::-1].copy())[::-1], full)

@@ -131,3 +131,99 @@ def kde_exponents(double at, const double[::1] values, double bandwidth):
             z = (at - values[i]) / bandwidth
             w[i] = z * -0.5 * z
     return out
+
+
+def kde_window(double at, const double[::1] values, double bandwidth, double common, double below):
+    """The KDE terms of one quantile sorted by what they need: (exponents (k + 1,), classes (n,), tiny).
+
+    For each value v_i the exponent w_i = -0.5 z z, z = (at - v_i) / bandwidth, is
+    computed as ``kde_exponents`` does, and its class is 0 if w_i >= below or is NaN (its
+    exponential is needed: exponents[j] is the j-th such w_i, in order), 1 if v_i == common
+    and w_c >= below (the exponent w_c of ``common`` itself, which every such v_i shares,
+    is exponents[k]) and 2 if its exponent is below ``below`` (``tiny`` counts them).
+    exponents is a C-contiguous view of a fresh array.
+    """
+    cdef Py_ssize_t i, k = 0, n = values.shape[0], tiny = 0
+    cdef double z, w, common_w
+    cdef bint common_tiny
+    buffer = np.empty(n + 1)
+    classes = np.empty(n, dtype=np.uint8)
+    cdef double[::1] e = buffer
+    cdef unsigned char[::1] c = classes
+    z = (at - common) / bandwidth
+    common_w = z * -0.5 * z
+    common_tiny = common_w < below
+    with nogil:
+        for i in range(n):
+            if values[i] == common:  # the same exponent as common's (+0 and -0 give -0)
+                if common_tiny:
+                    c[i] = 2
+                    tiny += 1
+                else:
+                    c[i] = 1
+            else:
+                z = (at - values[i]) / bandwidth
+                w = z * -0.5 * z
+                if w < below:
+                    c[i] = 2
+                    tiny += 1
+                else:
+                    c[i] = 0
+                    e[k] = w
+                    k += 1
+        e[k] = common_w
+    return buffer[:k + 1], classes, tiny
+
+
+def kde_terms(const unsigned char[::1] classes, const double[::1] exps, double tiny):
+    """(n,) the KDE terms of ``kde_window``'s classes: class 0 the next of ``exps`` in order,
+    class 1 exps[-1] (the common value's), class 2 ``tiny``."""
+    cdef Py_ssize_t i, k = 0, n = classes.shape[0], last = exps.shape[0] - 1
+    out = np.empty(n)
+    cdef double[::1] o = out
+    with nogil:
+        for i in range(n):
+            if classes[i] == 0:
+                o[i] = exps[k]
+                k += 1
+            elif classes[i] == 1:
+                o[i] = exps[last]
+            else:
+                o[i] = tiny
+    if k != last:
+        raise ValueError(f"kde_terms: {last} exponentials for {k} terms of class 0")
+    return out
+
+
+def kde_tiny_terms(double at, const double[::1] values, double bandwidth, const unsigned char[::1] classes,
+                   const double[::1] exps):
+    """(n,) every KDE term in full: ``kde_terms`` with each class-2 term's own exponential.
+
+    Its exponents are recomputed as ``kde_window`` computed them and exponentiated
+    together, by numpy's ``exp`` on one contiguous array (the fall-back path)."""
+    cdef Py_ssize_t i, k = 0, j = 0, n = values.shape[0], last = exps.shape[0] - 1
+    cdef double z
+    tiny = np.empty(n)
+    cdef double[::1] t = tiny
+    with nogil:
+        for i in range(n):
+            if classes[i] == 2:
+                z = (at - values[i]) / bandwidth
+                t[j] = z * -0.5 * z
+                j += 1
+    tiny_exps = np.exp(tiny[:j])
+    cdef const double[::1] te = tiny_exps
+    out = np.empty(n)
+    cdef double[::1] o = out
+    j = 0
+    with nogil:
+        for i in range(n):
+            if classes[i] == 0:
+                o[i] = exps[k]
+                k += 1
+            elif classes[i] == 1:
+                o[i] = exps[last]
+            else:
+                o[i] = te[j]
+                j += 1
+    return out

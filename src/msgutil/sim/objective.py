@@ -18,20 +18,27 @@ import weakref
 import numpy as np
 
 from msgutil.sim.gp import LatticeGP, NumericalError
-from msgutil.sim.kernels import kde_exponents
+from msgutil.sim.kernels import kde_terms, kde_tiny_terms, kde_window
 
 INV_SQRT_2PI = 1.0 / np.sqrt(2.0 * np.pi)
 # exp(w) is below the smallest normal double (np.finfo(float).tiny = 2.2251e-308) for
 # every w < EXP_TINY_BELOW (exp(-708.4) = 2.2171e-308); numpy computes such subnormal or
 # zero results one at a time, about a hundred times slower than the vectorised exponentials.
 EXP_TINY_BELOW = -708.4
+# The KDE's terms whose exponent is below KDE_WINDOW_BELOW (exp(-80) = 1.8e-35) are bounded
+# by TINY_TERM_BOUND instead of computed (``_kernel_sum``): a bound that holds for any exp
+# accurate to within a factor of 5.
+KDE_WINDOW_BELOW = -80.0
+TINY_TERM_BOUND = 1e-34
 
 
-def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
+def quantile_se(values: np.ndarray, quantiles: np.ndarray, common: float = math.nan) -> np.ndarray:
     """(|Q|,) standard error of each sample quantile of values (n,).
 
     The KDE matches scipy.stats.gaussian_kde (Scott's factor n^(-1/5) times the
     sample standard deviation, ddof=1) but is evaluated only at the |Q| quantiles.
+    ``common``: a value that many of the values equal exactly (``_kernel_sum``); it
+    changes nothing but the time.
     """
     n = len(values)
     q = np.asarray(quantiles, dtype=float)
@@ -40,7 +47,7 @@ def quantile_se(values: np.ndarray, quantiles: np.ndarray) -> np.ndarray:
         return np.zeros(len(q))  # (np.std of a constant array can be ~1e-17, not 0)
     bandwidth = _std_ddof1(values) * n ** (-1.0 / 5.0)
     at = _quantiles(values, q)
-    sums = np.array([_kernel_sum(a, values, bandwidth, low, high) for a in at.tolist()])
+    sums = np.array([_kernel_sum(a, values, bandwidth, common) for a in at.tolist()])
     density = sums * (INV_SQRT_2PI / (n * bandwidth))
     if not (density > 0).all():
         bad = ~(density > 0)
@@ -88,35 +95,36 @@ def _quantiles(values: np.ndarray, q: np.ndarray) -> np.ndarray:
     return np.array(out)
 
 
-def _kernel_sum(at: float, values: np.ndarray, bandwidth: float, low: float, high: float) -> float:
-    """sum of exp(-0.5 z z), z = (at - values) / bandwidth, over values (n,) in [low, high], bit for bit.
+def _kernel_sum(at: float, values: np.ndarray, bandwidth: float, common: float = math.nan) -> float:
+    """sum of exp(-0.5 z z), z = (at - values) / bandwidth, over values (n,), bit for bit.
 
-    One quantile at a time keeps the temporaries at n values, which the
-    allocator reuses (|Q| n values are fresh pages on every call). The terms
-    where -0.5 z z < EXP_TINY_BELOW are summed as 0 and as exp(-700) (a fast,
-    normal exponential), bounds of their true values: rounded addition is
-    monotone and both sums take numpy's pairwise order over the same array, so
-    when they agree they equal the sum of the true terms; otherwise the terms
-    are computed in full. Under rounding -0.5 z z is still monotone in |at - v|,
-    so whether any term is tiny is decided at low and high, on float scalars.
+    The sum is numpy's pairwise sum of the n terms that ``np.exp`` gives over the whole
+    array of exponents, in their order, as before; only fewer exponentials are computed
+    (``msgutil.sim.kernels.kde_window``):
+
+    - a term whose exponent is below KDE_WINDOW_BELOW is in [0, TINY_TERM_BOUND]; the
+      terms are summed twice, with every such term 0 and with every such term
+      TINY_TERM_BOUND. Rounded addition is monotone and both sums take numpy's pairwise
+      order over the same n positions, so when they agree they equal the sum of the true
+      terms. Otherwise those terms are computed too (the checked fall-back);
+    - the values equal to ``common`` (a model's prior mean: the posterior mean far from
+      every observation, often most of the lattice) share one exponent, exponentiated once.
+
+    Each exponential is numpy's ``exp`` on a contiguous float64 array, as the sum over the
+    whole array computed it; every loop numpy dispatches ``exp`` to for such an array
+    computes each element from its own value alone (the C library's ``exp`` element by
+    element; the AVX-512F and SVML kernels lane by lane, the tail lanes masked), so each
+    term is the one the whole-array call gives, on any CPU. One quantile at a time keeps
+    the temporaries at n values, which the allocator reuses.
     """
-    w = kde_exponents(at, values, bandwidth)
-    if _exponent(at, low, bandwidth) >= EXP_TINY_BELOW and _exponent(at, high, bandwidth) >= EXP_TINY_BELOW:
-        return np.exp(w, out=w).sum()  # no tiny term (a NaN takes the general path below)
-    tiny = w < EXP_TINY_BELOW
-    np.copyto(w, -700.0, where=tiny)
-    high_sum = np.exp(w, out=w).sum()
-    np.copyto(w, 0.0, where=tiny)
-    low_sum = w.sum()
-    if low_sum == high_sum:
-        return low_sum
-    return np.exp(kde_exponents(at, values, bandwidth)).sum()  # the bounds differ (or the sum is NaN)
-
-
-def _exponent(at: float, value: float, bandwidth: float) -> float:
-    """-0.5 z z of one value, in ``msgutil.sim.kernels.kde_exponents``' order of operations."""
-    z = (at - value) / bandwidth
-    return z * -0.5 * z
+    exps, classes, tiny = kde_window(at, values, bandwidth, common, KDE_WINDOW_BELOW)
+    np.exp(exps, out=exps)
+    if not tiny:
+        return kde_terms(classes, exps, 0.0).sum()
+    lower = kde_terms(classes, exps, 0.0).sum()
+    if lower == kde_terms(classes, exps, TINY_TERM_BOUND).sum():
+        return lower
+    return kde_tiny_terms(at, values, bandwidth, classes, exps).sum()  # the bounds differ (or the sum is NaN)
 
 
 class Objective:
@@ -137,7 +145,7 @@ class Objective:
         if gp not in self._se_cache:
             mean = gp.mean_lattice
             values = mean.reshape(-1) if self._all_valid else mean[self.valid]  # the same values, in C order
-            self._se_cache[gp] = quantile_se(values, self.quantiles)
+            self._se_cache[gp] = quantile_se(values, self.quantiles, gp.prior_mean)
         return self._se_cache[gp]
 
     def value(self, before: LatticeGP, after: LatticeGP, rows, cols) -> float:
