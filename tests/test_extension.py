@@ -160,7 +160,8 @@ def test_load_run_reproduces_the_pipelines_cell_byte_for_byte(extended, tmp_path
     assert (tmp_path / "cell.json").read_bytes() == (extended / root / f"cells/{stem}.json").read_bytes()
     assert (tmp_path / "cell.steps.csv").read_bytes() == (extended / root / f"cells/{stem}.steps.csv").read_bytes()
     same = msgutil.run_one_mission(run.config, run.field, cell.method, cell.seed, cell.quantile_set, cell.handshake,
-                                   threshold=run.threshold(cell.method, cell.quantile_set), hyper=run.hyper)
+                                   threshold=run.threshold(cell.method, cell.quantile_set), hyper=run.hyper,
+                                   evaluate=run.evaluate)
     assert same.summary == result.summary and same.steps == result.steps  # the API's function, by hand
 
 

@@ -56,7 +56,7 @@ def build_field(config: dict, raster=None, workdir=None):
 
 
 def run_one_mission(config: dict, field, method: str, seed: int, quantile_set: str | None = None,
-                    handshake: bool = False, threshold: float | None = None, hyper=None):
+                    handshake: bool = False, threshold: float | None = None, hyper=None, evaluate: str = "all"):
     """One cell of ``method`` (a paper method, a control, ``random_p<100 p>`` or a user's
     method of ``experiment.custom_methods``) on ``field``.
 
@@ -66,7 +66,10 @@ def run_one_mission(config: dict, field, method: str, seed: int, quantile_set: s
     otherwise the pipeline uses the pilot fit of ``<root>/calibration/gp.yaml``
     (``load_run(root).hyper``). ``threshold``: T (needed for the threshold methods; the
     baselines and random have their own); ``quantile_set``: a name of
-    ``experiment.quantile_sets`` (default: the first).
+    ``experiment.quantile_sets`` (default: the first). ``evaluate``: which of the method's
+    utilities are computed (``msgutil.sim.mission.run_mission``): every one by default; a
+    pipeline cell job computes only what its outputs read ("decision", or "infinite" in a
+    frontier root), and leaves the rest nan in its step log.
     """
     from msgutil.experiment.cells import Cell, hyper_from_config, run_mission_for
     from msgutil.sim.utility import threshold_for
@@ -75,7 +78,7 @@ def run_one_mission(config: dict, field, method: str, seed: int, quantile_set: s
     if threshold is None:
         threshold = threshold_for(method, {}, config["experiment"]["custom_methods"])
     cell = Cell(method, quantile_set, int(seed), bool(handshake))
-    return run_mission_for(config, field, hyper or hyper_from_config(config), threshold, cell)
+    return run_mission_for(config, field, hyper or hyper_from_config(config), threshold, cell, evaluate=evaluate)
 
 
 def load_run(root, *paths, overrides: dict | None = None):

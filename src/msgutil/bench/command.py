@@ -69,7 +69,9 @@ def run_bench(args_ns, log=print) -> dict:
     report = {"tiny": bool(args_ns.tiny), "sources": setup.sources, "targets_spec": TARGETS,
               "cell": {"quantile_set": QUANTILE_SET, "seed": SEED, "handshake": False,
                        "n_robots": setup.config["mission"]["n_robots"], "budget": setup.config["mission"]["budget"],
-                       "lattice": list(setup.field.values.shape), "thresholds": setup.thresholds},
+                       "lattice": list(setup.field.values.shape), "thresholds": setup.thresholds,
+                       # what each computes of the deciding method's utilities (run_mission's evaluate)
+                       "evaluate": {"fast": "decision", "reference": "all"}},
               "blas_threads_for_timings": 1}
     with threadpool_limits(1):
         report["machine"] = machine_info()

@@ -30,7 +30,9 @@ class Run:
 
     config: the root's validated configuration; field: its ``Field``; hyper: the GP
     hyperparameters its missions used (calibration/gp.yaml, the pilot fit or the config's
-    fixed values); thresholds_path: the thresholds file its cells read.
+    fixed values); thresholds_path: the thresholds file its cells read; evaluate: which of
+    a method's utilities its cell jobs computed (``msgutil.sim.mission.run_mission``):
+    "infinite" in a frontier root, "decision" elsewhere (workflow/rules/simulate.smk).
     """
 
     root: Path
@@ -38,6 +40,7 @@ class Run:
     field: Field
     hyper: Hyper
     thresholds_path: Path
+    evaluate: str = "decision"
 
     def thresholds(self, quantile_set: str | None = None) -> dict:
         """{name: T} the cells of ``quantile_set`` (default: the first set) read:
@@ -53,10 +56,12 @@ class Run:
         return threshold_for(method, self.thresholds(quantile_set), self.config["experiment"]["custom_methods"])
 
     def run_one_mission(self, method: str, seed: int, quantile_set: str | None = None,
-                        handshake: bool = False) -> MissionResult:
-        """The cell (method, quantile set, seed, handshake) as the pipeline simulated it."""
+                        handshake: bool = False, evaluate: str | None = None) -> MissionResult:
+        """The cell (method, quantile set, seed, handshake) as the pipeline simulated it;
+        ``evaluate="all"`` computes every utility its step log would leave out (nan)."""
         cell = Cell(method, quantile_set or self.quantile_sets[0], int(seed), bool(handshake))
-        return run_mission_for(self.config, self.field, self.hyper, self.threshold(method, cell.quantile_set), cell)
+        return run_mission_for(self.config, self.field, self.hyper, self.threshold(method, cell.quantile_set), cell,
+                               evaluate=evaluate or self.evaluate)
 
 
 def output_roots(config: dict) -> dict:
@@ -101,4 +106,5 @@ def load_run(root, *config_paths, overrides: dict | None = None) -> Run:
     for path in (source / "field/field.npz", source / "calibration/gp.yaml", thresholds):
         if not path.exists():
             raise FileNotFoundError(f"{path} not found: {root} is not a finished run (run the pipeline first)")
-    return Run(root, cfg, Field.load(source / "field/field.npz"), read_hyper(source / "calibration/gp.yaml"), thresholds)
+    return Run(root, cfg, Field.load(source / "field/field.npz"), read_hyper(source / "calibration/gp.yaml"), thresholds,
+               "infinite" if frontier else "decision")
