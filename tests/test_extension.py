@@ -160,8 +160,11 @@ def test_load_run_reproduces_the_pipelines_cell_byte_for_byte(extended, tmp_path
     assert (tmp_path / "cell.json").read_bytes() == (extended / root / f"cells/{stem}.json").read_bytes()
     assert (tmp_path / "cell.steps.csv").read_bytes() == (extended / root / f"cells/{stem}.steps.csv").read_bytes()
     same = msgutil.run_one_mission(run.config, run.field, cell.method, cell.seed, cell.quantile_set, cell.handshake,
-                                   threshold=run.threshold(cell.method, cell.quantile_set), hyper=run.hyper)
-    assert same.summary == result.summary and same.steps == result.steps  # the API's function, by hand
+                                   threshold=run.threshold(cell.method, cell.quantile_set), hyper=run.hyper,
+                                   evaluate=run.evaluate)
+    write_cell(same, tmp_path / "same.json", tmp_path / "same.steps.csv")  # the API's function, by hand
+    assert (tmp_path / "same.json").read_bytes() == (tmp_path / "cell.json").read_bytes()
+    assert (tmp_path / "same.steps.csv").read_bytes() == (tmp_path / "cell.steps.csv").read_bytes()  # nan != nan
 
 
 def test_load_run_names_what_is_not_a_run(extended, tmp_path):
