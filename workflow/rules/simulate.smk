@@ -30,6 +30,9 @@ for _root in CELL_RULE_ROOTS:
             params:
                 config=batch_config(_root, _cells),
                 cells=[c.stem for c in _cells],
+                # what the root's outputs read of the utilities in its step logs: a frontier
+                # table reads which messages had infinite U (msgutil.stats.frontier)
+                evaluate="infinite" if _root in FRONTIERS else "decision",
             script:
                 "../scripts/simulate.py"
 
@@ -38,9 +41,11 @@ rule collect:
     input:
         json=lambda w: cell_paths(w.root, ".json"),
         steps=lambda w: cell_paths(w.root, ".steps.csv"),
+        published=published_tables,
     output:
         cells="{root}/collected/cells.parquet",
         steps="{root}/collected/steps.parquet",
+        provenance="{root}/collected/provenance.json",
     log:
         "{root}/logs/collect.log",
     conda:
@@ -48,5 +53,12 @@ rule collect:
     threads: BLAS_THREADS
     resources:
         mem_mb=2000,
+    params:
+        experiment=lambda w: (
+            {"experiment": ROOTS[w.root]["experiment"]}
+            if w.root in PUBLISHED
+            else None
+        ),
+        config_sha256=lambda w: root_config_hash(w.root),
     script:
         "../scripts/collect.py"

@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import os
 import re
+import subprocess
+import sys
 from pathlib import Path
 
 from msgutil.jobs import lazy_import
@@ -31,7 +33,7 @@ lazy_import(
 import numpy as np  # noqa: E402 - after the lazy modules are registered
 import pandas as pd
 
-from msgutil.stats import analysis, claims, controls as control_stats, frontier, inference, second_stage
+from msgutil.stats import analysis, claims, controls as control_stats, frontier, inference, paired, second_stage
 from msgutil.experiment import cells as experiment
 from msgutil.reports import claims_map, environments as environments_report, findings as findings_report, plots
 from msgutil.reports import pages, replication as report, results_doc, study as study_report
@@ -154,6 +156,28 @@ def figure(name: str, inputs, stem, example: dict | None = None) -> None:
         raise ValueError(f"unknown figure {name!r}")
 
 
+def rulegraph_dot(snakefile, out_dot) -> None:
+    """The rule graph of target all (``snakemake --rulegraph``) as DOT, with its edges in
+    ``sorted_edges`` order; Snakemake's own messages go to stderr (the job's log)."""
+    command = ["snakemake", "--snakefile", str(snakefile), "--rulegraph", "--nolock", "--quiet", "all"]
+    done = subprocess.run(command, capture_output=True, text=True)
+    sys.stderr.write(done.stderr)
+    if done.returncode:
+        raise RuntimeError(f"{' '.join(command)} exited with status {done.returncode}")
+    write_text(out_dot, sorted_edges(done.stdout))
+
+
+def sorted_edges(dot_text: str) -> str:
+    """DOT text with its edge lines ("a -> b") in numeric (a, b) order, every other line in
+    place: Snakemake writes the edges in the order of a set, which changes between runs, and
+    its nodes in a stable order."""
+    edge = re.compile(r"^\s*(\d+)\s*->\s*(\d+)")
+    lines = dot_text.splitlines(keepends=True)
+    edges = iter(sorted((line for line in lines if edge.match(line)),
+                        key=lambda line: tuple(map(int, edge.match(line).groups()))))
+    return "".join(next(edges) if edge.match(line) else line for line in lines)
+
+
 def replication_report(config: dict, inputs, raster, out_md) -> None:
     """results/replication.md: the paper's numbers beside the regenerated ones."""
     cells = _paper(inputs.cells)
@@ -210,15 +234,18 @@ def team_matched_summary(choice: dict) -> dict:
 
 def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dict, out_csv,
                    point: str | None = None, out_comparisons_csv=None, out_claims_csv=None,
-                   sweep_steps: dict | None = None) -> None:
+                   sweep_steps: dict | None = None, out_paired: dict | None = None) -> None:
     """The frontier table from the point's cells and {percentile: collected cells / thresholds.yaml}
     (percentile None: the dense control settings), with {percentile: collected steps} the
     load of infinite-utility messages of each row, every utility x control x reading
     comparison at equal load (``controls.comparisons``) and the point's frontier claims
-    ("beats distance-only at equal load", ``controls.frontier_claims``) beside it."""
+    ("beats distance-only at equal load", ``controls.frontier_claims``) beside it; with
+    ``out_paired`` {"comparisons", "loads", "below_always": CSV path} the same comparisons by
+    the paired rule, per comparison and per load, and every curve's points against Always
+    (``msgutil.stats.paired``)."""
     stats_ = config["statistics"]
     cells = pd.read_parquet(point_cells)
-    table = frontier.frontier_table(
+    table, draws = frontier.frontier_rows(
         cells,
         {pct: pd.read_parquet(path) for pct, path in sweep_cells.items()},
         {pct: experiment.read_thresholds(path) for pct, path in thresholds.items()},
@@ -234,6 +261,13 @@ def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dic
     found = control_stats.comparisons(table, margin, int(cells["seed"].nunique()))
     _write_csv(found, out_comparisons_csv)
     _write_csv(control_stats.frontier_claims(point, found), out_claims_csv)
+    if out_paired is None:
+        return
+    summaries, per_load = paired.comparisons(table, draws, found, margin)
+    _write_csv(summaries, out_paired["comparisons"])
+    _write_csv(per_load, out_paired["loads"])
+    below = [paired.below_always(table, draws, e) for e in control_stats.readings(table)]
+    _write_csv(pd.concat(below, ignore_index=True), out_paired["below_always"])
 
 
 def frontier_title(point: str, comparisons_csv) -> str:
