@@ -151,3 +151,25 @@ def test_the_margins_history_is_the_repository_history():
             f"(committed {date[FIRST_STAGE]}): {len(old)} rows of claims.csv, of which {len(same)} rows of "
             f"today's {len(now)} still carry the same estimate and CI, and "
             f"{int((same['verdict'] == 'negligible').sum())} of those are now *negligible*") in text
+
+
+def test_the_paired_findings_count_the_committed_paired_verdicts(at_root):
+    from test_paired import found_rows
+
+    from msgutil.stats import controls, paired
+
+    claims = pd.read_csv(at_root["study"]["dir"] + "/claims.csv")
+    args = (pd.read_csv("results/tables/comms.csv"), {"wilcox": {"p": 0.09}}, read_yaml("paper/reported.yaml"),
+            {p: pd.read_csv(f"results/study/{p}/stats/frontier_comparisons.csv")
+             for p in at_root["frontier"]["points"]}, 3.0)
+    below = pd.DataFrame({"method": ["distance"], "error": ["rmse_mean_change_pct"], "percentile": [10.0],
+                          "send_at_atom": [math.nan], "load": [40.0], "change": [-9.0], "band_low": [-15.0],
+                          "band_high": [-1.0], "below": [True]})
+    found = found_rows([(controls.UNDECIDED, paired.BETTER, 2.0), (controls.MIXED, paired.UNDECIDED, 1.0),
+                        (controls.EQUIVALENT, paired.EQUIVALENT, 1.0)])
+    assert "The same question, paired" not in findings.findings_markdown(claims, *args)  # no paired data
+    text = findings.findings_markdown(claims, *args, {"gp_l40": (found, below)})
+    n_points = len(at_root["frontier"]["points"])
+    assert f"published (`gp_l40`; the other {n_points - 1} are not yet), of 3 comparisons" in text
+    assert "the paired rule says 1 better, 1 equivalent, 1 undecided; the overlap rule leaves 2 of them open" in text
+    assert "At `gp_l40` points decided below Always (fewer messages, lower error): Distance-only" in text

@@ -147,3 +147,48 @@ def test_below_always_holds_jointly_over_a_curve():
     assert not distance["below"].any() and (distance["band_high"] > 0).all()
     # Always and Never are no curve, and a point identical to Always in every seed has no spread
     assert set(found["method"]) == {"action", "distance"}
+
+
+def found_rows(pairs) -> pd.DataFrame:
+    """A frontier_paired frame with one comparison per (overlap statement, paired verdict,
+    width ratio) of ``pairs``, every one with two common loads."""
+    return pd.DataFrame([
+        {"method": "action", "control": "distance", "error": "rmse_change_pct", "n_loads": 2, "load_from": 10.0,
+         "load_to": 20.0, "difference": 0.5, "ci_low": -1.0, "ci_high": 2.0, "verdict": said, "n_better_loads": 0,
+         "n_worse_loads": 0, "margin": 1.84, "n_seeds": 30, "seeds_needed": 90.0 if said == paired.UNDECIDED else math.nan,
+         "overlap_statement": before, "overlap_low": -2.0, "overlap_high": 3.0, "overlap_seeds_needed": 200.0,
+         "width_ratio": ratio}
+        for before, said, ratio in pairs])
+
+
+def test_the_paired_reports_counts_cross_the_two_rules():
+    from msgutil.reports import paired as report
+
+    found = found_rows([(controls.UNDECIDED, paired.BETTER, 2.0), (controls.UNDECIDED, paired.UNDECIDED, 1.0),
+                        (controls.MIXED, paired.EQUIVALENT, 4.0), (controls.EQUIVALENT, paired.EQUIVALENT, math.nan)])
+    table = report.counts_table(found)
+    assert table[0] == "| Overlap rule \\ paired rule | better | equivalent | undecided | all |"
+    assert "| undecided | 1 | 0 | 1 | 2 |" in table and "| mixed | 0 | 1 | 0 | 1 |" in table
+    assert table[-1] == "| all | 1 | 2 | 1 | 4 |"
+    said = report.open_counts(found)  # open: undecided or mixed before (3), undecided after (1)
+    assert said.startswith("Of 4 comparisons with a common load, the overlap rule leaves 3 open")
+    assert "the paired rule 1 undecided" in said and "2.00 times as wide" in said and "(1.00 to 4.00)" in said
+
+
+def test_the_paired_report_says_where_a_curve_is_below_always_and_where_none_is():
+    from msgutil.reports import paired as report
+
+    below = pd.DataFrame({"method": ["distance"] * 3, "error": ["rmse_mean_change_pct"] * 3,
+                          "percentile": [10.0, 20.0, 30.0], "send_at_atom": [math.nan] * 3,
+                          "load": [40.0, 44.0, 60.0], "change": [-9.0, -10.5, -1.0],
+                          "band_low": [-15.0, -16.0, -4.0], "band_high": [-1.0, -2.0, 2.0],
+                          "below": [True, True, False]})
+    assert report.below_always_lines(below, 120) == [
+        "- Distance-only, Mean RMSE change: 2 of its 3 points, at loads (of 120) 40.0 (-9.00 %), 44.0 (-10.50 %)."]
+    assert "Distance-only (Mean RMSE change, 2 points)" in report.below_always_sentence("gp_l40", below)
+    none = below.assign(below=False)
+    assert report.below_always_lines(none, 120) == []
+    assert "no curve point is decided below Always" in report.below_always_sentence("gp_l40", none)
+    text = report.paired_markdown({"gp_l40": (found_rows([(controls.UNDECIDED, paired.WORSE, 1.5)]), below),
+                                   "default": (found_rows([(controls.EQUIVALENT, paired.EQUIVALENT, 1.0)]), none)}, 120)
+    assert text.index("## `gp_l40` (30 seeds)") < text.index("## `default`")  # in the order given

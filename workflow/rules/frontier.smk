@@ -8,6 +8,8 @@
 # frontier claims (msgutil.stats.controls).
 # Stages: frontier_thresholds (msgutil.stages.calibration), frontier_table, frontier_figure,
 # environments_report (msgutil.stages.outputs; msgutil.stats.frontier, msgutil.reports.environments).
+# paired_report (msgutil.stages.outputs; msgutil.reports.paired): the paired comparisons of the
+# frontier points whose per-seed data is published (PUBLISHED_FRONTIERS).
 
 
 rule frontier_thresholds:
@@ -102,6 +104,30 @@ rule frontier_figure:
         point=lambda w: ROOT_NAMES[w.root],
     script:
         "../scripts/frontier_figure.py"
+
+
+rule paired_report:
+    input:
+        paired=[f"{root}/stats/frontier_paired.csv" for root in PUBLISHED_FRONTIERS],
+        below_always=[
+            f"{root}/stats/frontier_below_always.csv" for root in PUBLISHED_FRONTIERS
+        ],
+    output:
+        PAIRED_REPORT,
+    log:
+        f"{STUDY_DIR}/logs/paired_report.log",
+    conda:
+        ENV
+    threads: BLAS_THREADS
+    resources:
+        mem_mb=1000,
+    params:
+        points=[ROOT_NAMES[root] for root in PUBLISHED_FRONTIERS],
+        max_load=config["mission"]["n_robots"]
+        * (config["mission"]["n_robots"] - 1)
+        * config["mission"]["budget"],
+    script:
+        "../scripts/paired_report.py"
 
 
 rule environments_report:

@@ -279,19 +279,24 @@ FRONTIER_FILES = [
 ]
 
 
+# The frontier points whose point and frontier roots are all published: their frontier
+# statistics rest on published data alone, and the paired report covers them.
+PUBLISHED_FRONTIERS = [
+    root
+    for root in FRONTIER_POINTS
+    if root in PUBLISHED and all(r in PUBLISHED for r in frontier_of(root))
+]
+PAIRED_REPORT = f"{_STUDY_TOP}/paired.md"
+
+
 def reanalysis_outputs():
     """The statistics that rest on published data alone: every published study point's
-    (point_outputs) and, where a frontier point and all its frontier roots are published,
-    its frontier's (FRONTIER_FILES)."""
+    (point_outputs), every published frontier's (FRONTIER_FILES) and the paired report."""
     points = [root for root in STUDY_ROOTS if root in PUBLISHED]
-    frontiers = [
-        root
-        for root in FRONTIER_POINTS
-        if root in PUBLISHED and all(r in PUBLISHED for r in frontier_of(root))
+    outputs = [out for root in points for out in point_outputs(root)] + [
+        f"{root}/{name}" for root in PUBLISHED_FRONTIERS for name in FRONTIER_FILES
     ]
-    return [out for root in points for out in point_outputs(root)] + [
-        f"{root}/{name}" for root in frontiers for name in FRONTIER_FILES
-    ]
+    return outputs + ([PAIRED_REPORT] if PUBLISHED_FRONTIERS else [])
 
 
 annotated = report  # the name `report` cannot start a line inside a function here

@@ -2,8 +2,9 @@
 
 ``findings_markdown`` turns the study's claims (results/study/claims.csv, one row per point x
 claim), the default Table I (results/tables/comms.csv), the handshake test, the paper's
-numbers (paper/reported.yaml) and the frontier comparisons ({point: frontier_comparisons.csv})
-into Markdown. A document holds such generated blocks between named markers (``start``,
+numbers (paper/reported.yaml), the frontier comparisons ({point: frontier_comparisons.csv}) and,
+where they are committed, the paired ones (frontier_paired.csv, frontier_below_always.csv) into
+Markdown. A document holds such generated blocks between named markers (``start``,
 ``end``); ``replace_block`` rewrites one (``msgutil findings``; docs/results.md's blocks come
 from ``msgutil.reports.results_doc``).
 """
@@ -13,6 +14,8 @@ from __future__ import annotations
 import re
 
 import pandas as pd
+
+from msgutil.reports import paired as paired_report
 
 PAPER_READINGS = ("median", "mean")  # Table I's reading and the mean reading (claims.csv's ``reading``)
 
@@ -145,12 +148,35 @@ def _controls(comparisons: dict[str, pd.DataFrame]) -> str:
         f"{', '.join(more)}, elsewhere {min(seeds.values())}.")
 
 
+def _paired(paired_found: dict[str, tuple[pd.DataFrame, pd.DataFrame]], n_points: int) -> str:
+    found = pd.concat([f for f, _ in paired_found.values()], ignore_index=True)
+    compared = found[found["n_loads"] > 0]
+    verdicts = compared["verdict"].value_counts()
+    said = ", ".join(f"{int(verdicts[v])} {v}" for v in paired_report.VERDICTS if v in verdicts)
+    before = int(compared["overlap_statement"].isin(paired_report.OVERLAP_OPEN).sum())
+    below = " ".join(paired_report.below_always_sentence(p, b) for p, (_, b) in paired_found.items())
+    points = ", ".join(f"`{p}`" for p in paired_found)
+    rest = n_points - len(paired_found)
+    return (
+        "**The same question, paired.** Every method runs on the same seeds, so the equal-load comparisons "
+        "are also judged on the difference itself (both curves on the same resampled seeds, [the rule]"
+        "(docs/interpretations.md#paired-comparisons-at-equal-load)). At the frontier points whose per-seed "
+        f"data is published ({points}"
+        + (f"; the other {rest} are not yet" if rest else "")
+        + f"), of {len(compared)} comparisons the paired rule says {said}; the overlap rule leaves {before} of "
+        f"them open. {below} ([paired report](results/paired.md))")
+
+
 def findings_markdown(claims: pd.DataFrame, table: pd.DataFrame, wilcoxon: dict, reported: dict,
-                      comparisons: dict[str, pd.DataFrame], length_scale_m: float) -> str:
+                      comparisons: dict[str, pd.DataFrame], length_scale_m: float,
+                      paired_found: dict[str, tuple[pd.DataFrame, pd.DataFrame]] | None = None) -> str:
     """The findings (Markdown paragraphs) from the study's claims, Table I, the handshake test,
-    the paper's numbers, {frontier point: comparisons} and the default fitted GP length scale."""
+    the paper's numbers, {frontier point: comparisons}, the default fitted GP length scale and
+    {frontier point: (frontier_paired, frontier_below_always frames)} where they are committed."""
     parts = [_verdicts(claims), _table_one(table, reported), _action(claims), _never(claims, length_scale_m),
              _handshake(claims, wilcoxon), _controls(comparisons)]
+    if paired_found:
+        parts.append(_paired(paired_found, len(comparisons)))
     return "\n\n".join(parts) + "\n"
 
 

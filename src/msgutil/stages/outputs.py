@@ -36,7 +36,8 @@ import pandas as pd
 from msgutil.stats import analysis, claims, controls as control_stats, frontier, inference, paired, second_stage
 from msgutil.experiment import cells as experiment
 from msgutil.reports import claims_map, environments as environments_report, findings as findings_report, plots
-from msgutil.reports import pages, replication as report, results_doc, study as study_report
+from msgutil.reports import pages, paired as paired_report_md, replication as report, results_doc
+from msgutil.reports import study as study_report
 from msgutil.config import MATCHED, TEAM_MATCHED
 from msgutil.data.field import Field
 from msgutil.files import atomic_path, read_json, read_yaml, write_text
@@ -316,6 +317,14 @@ def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs:
     write_text(out_md, environments_report.environments_markdown(envs, read_yaml(reported_yaml), max_load, stage))
 
 
+def paired_report(points: dict, max_load: float, out_md) -> None:
+    """results/paired.md (``msgutil.reports.paired``): ``points`` {point: (frontier_paired.csv,
+    frontier_below_always.csv)} in report order."""
+    frames = {point: tuple(pd.read_csv(p, keep_default_na=False, na_values=[""]) for p in csvs)
+              for point, csvs in points.items()}
+    write_text(out_md, paired_report_md.paired_markdown(frames, max_load))
+
+
 def report_page(md_path, out_html, title: str) -> None:
     """A Markdown report as an HTML page of the Snakemake report (``msgutil.reports.pages``);
     ``title`` heads a report that has no heading of its own."""
@@ -336,8 +345,12 @@ def findings(config: dict, reported_yaml="paper/reported.yaml") -> dict[str, dic
     table = pd.read_csv(out / "tables" / "comms.csv")
     wilcoxon, reported = read_json(out / "stats" / "handshake_wilcoxon.json"), read_yaml(reported_yaml)
     plan = config["study"]["second_stage"]["plan"]
+    paired_found = {p: tuple(pd.read_csv(study_dir / p / "stats" / name, keep_default_na=False, na_values=[""])
+                             for name in ("frontier_paired.csv", "frontier_below_always.csv"))
+                    for p in config["frontier"]["points"]
+                    if (study_dir / p / "stats" / "frontier_paired.csv").exists()}
     readme = findings_report.findings_markdown(study_claims, table, wilcoxon, reported, comparisons,
-                                               float(fitted.group(1)))
+                                               float(fitted.group(1)), paired_found)
     results = {
         "table-one": results_doc.table_one((out / "tables" / "comms.md").read_text(), table, wilcoxon, reported),
         "study-verdicts": results_doc.study_table(study_claims),
