@@ -192,3 +192,16 @@ def test_the_paired_report_says_where_a_curve_is_below_always_and_where_none_is(
     text = report.paired_markdown({"gp_l40": (found_rows([(controls.UNDECIDED, paired.WORSE, 1.5)]), below),
                                    "default": (found_rows([(controls.EQUIVALENT, paired.EQUIVALENT, 1.0)]), none)}, 120)
     assert text.index("## `gp_l40` (30 seeds)") < text.index("## `default`")  # in the order given
+
+
+def test_the_environments_summary_gives_each_published_points_paired_counts():
+    from msgutil.reports.environments import _paired_summary  # noqa: PLC0415
+
+    below = pd.DataFrame(columns=["method", "error", "percentile", "send_at_atom", "load", "change", "band_low",
+                                  "band_high", "below"])
+    lines = _paired_summary({"gp_l40": (found_rows([(controls.UNDECIDED, paired.WORSE, 1.5)]), below)})
+    assert lines[-2] == ("- `gp_l40`: Of 1 comparisons with a common load, the overlap rule leaves 1 open "
+                         "(undecided or mixed) and the paired rule 0 undecided; the overlap interval is 1.50 times "
+                         "as wide as the paired CI in the median comparison (1.50 to 1.50). At `gp_l40` no curve "
+                         "point is decided below Always under any reading (each band simultaneous over its "
+                         "curve's points).")

@@ -152,6 +152,10 @@ rule environments_report:
             f"{root}/figures/frontier.png" for root in ENVIRONMENT_FRONTIERS.values()
         ],
         plan=SECOND_STAGE_PLAN,
+        paired=[f"{root}/stats/frontier_paired.csv" for root in PUBLISHED_FRONTIERS],
+        below_always=[
+            f"{root}/stats/frontier_below_always.csv" for root in PUBLISHED_FRONTIERS
+        ],
     output:
         ENVIRONMENTS_REPORT,
     log:
@@ -164,6 +168,7 @@ rule environments_report:
     params:
         names=ENVIRONMENTS,
         frontier_points=list(ENVIRONMENT_FRONTIERS),
+        paired_points=[ROOT_NAMES[root] for root in PUBLISHED_FRONTIERS],
         max_load=config["mission"]["n_robots"]
         * (config["mission"]["n_robots"] - 1)
         * config["mission"]["budget"],

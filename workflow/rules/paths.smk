@@ -291,7 +291,8 @@ PAIRED_REPORT = f"{_STUDY_TOP}/paired.md"
 
 def reanalysis_outputs():
     """The statistics that rest on published data alone: every published study point's
-    (point_outputs), every published frontier's (FRONTIER_FILES) and the paired report."""
+    (point_outputs), every published frontier's (FRONTIER_FILES) and the paired report.
+    """
     points = [root for root in STUDY_ROOTS if root in PUBLISHED]
     outputs = [out for root in points for out in point_outputs(root)] + [
         f"{root}/{name}" for root in PUBLISHED_FRONTIERS for name in FRONTIER_FILES

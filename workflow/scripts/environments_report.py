@@ -23,4 +23,10 @@ with job(snakemake.log[0], snakemake.threads):
         snakemake.params.max_load,
         snakemake.output[0],
         next(iter(snakemake.input.plan), None),
+        dict(
+            zip(
+                snakemake.params.paired_points,
+                zip(snakemake.input.paired, snakemake.input.below_always),
+            )
+        ),
     )

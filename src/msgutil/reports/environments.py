@@ -223,9 +223,23 @@ def frontier_verdicts(environments: dict, control: str) -> list[str]:
     return lines
 
 
-def _summary(environments: dict) -> list[str]:
-    """The report's one screen: the environments' key estimates, the equal-load comparisons,
-    and the frontier of the environment where communication matters most."""
+def _paired_summary(paired_found: dict) -> list[str]:
+    """Per frontier point with published per-seed data: the paired rule's verdicts beside the
+    overlap rule's open count, and where a curve is below Always."""
+    from msgutil.reports import paired as paired_report  # noqa: PLC0415 - it imports this module
+
+    lines = ["The same comparisons by the paired rule (both curves on the same resampled seeds; the "
+             "[paired report](paired.md) gives each), at the frontier points whose per-seed data is published:", ""]
+    for point, (found, below) in paired_found.items():
+        lines.append(f"- `{point}`: {paired_report.open_counts(found)} "
+                     f"{paired_report.below_always_sentence(point, below)}")
+    return lines + [""]
+
+
+def _summary(environments: dict, paired_found: dict) -> list[str]:
+    """The report's one screen: the environments' key estimates, the equal-load comparisons
+    (paired where the per-seed data is published), and the frontier of the environment where
+    communication matters most."""
     lines = ["## In one screen", "",
              "How much communication matters in each environment, and what Action buys (95% CIs over "
              "seeds, verdicts as in `study.md`):", "", *_summary_table(environments), ""]
@@ -239,6 +253,8 @@ def _summary(environments: dict) -> list[str]:
                       "worse: the 95% CIs are apart with the utility's error lower / higher; equivalent: every "
                       "difference both CIs allow lies within ±δ; undecided: neither, with the seeds that would "
                       "decide it):", "", *frontier_verdicts(environments, control), ""]
+    if paired_found:
+        lines += _paired_summary(paired_found)
     costliest = _costliest_silence(environments)
     if costliest is not None and costliest[1].get("figure"):
         title, env = costliest
@@ -257,7 +273,8 @@ def _seeds_text(environments: dict) -> str:
     return f"{common} ({', '.join(others)})" if others else f"{common}"
 
 
-def environments_markdown(environments: dict, reported: dict, max_load: float, second_stage: list[str] = ()) -> str:
+def environments_markdown(environments: dict, reported: dict, max_load: float, second_stage: list[str] = (),
+                          paired_found: dict | None = None) -> str:
     """results/environments.md: a section per environment (the synthetic default and the real
     scenes) with Table I and its CIs beside the paper's, every claim's verdict and, where one
     was run, the load-accuracy frontier and which method dominates where.
@@ -266,7 +283,9 @@ def environments_markdown(environments: dict, reported: dict, max_load: float, s
     "claims": that point's claims.csv frame, "frontier", "comparisons" and "frontier_claims":
     its frontier table, ``controls.comparisons`` and ``controls.frontier_claims`` frames, or None,
     and "figure": the frontier figure's path relative to the report, or None}};
-    ``second_stage``: the lines of ``study.second_stage_lines`` when a second stage ran.
+    ``second_stage``: the lines of ``study.second_stage_lines`` when a second stage ran;
+    ``paired_found``: {point: (frontier_paired, frontier_below_always frames)} of the frontier
+    points whose per-seed data is published.
     """
     lines = [
         "# The replication in each environment",
@@ -277,7 +296,7 @@ def environments_markdown(environments: dict, reported: dict, max_load: float, s
         f"alone (study points with {_seeds_text(environments)} seeds; verdicts as in `study.md`).",
         "",
     ]
-    lines += _summary(environments) + list(second_stage)
+    lines += _summary(environments, paired_found or {}) + list(second_stage)
     for title, env in environments.items():
         lines += [f"## {title} (`{env['point']}`)", ""]
         lines += [table_ci_section(env["table_ci"], reported, f"{title}: Table I with 95% CIs", level=3)]

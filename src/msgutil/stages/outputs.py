@@ -283,14 +283,21 @@ def frontier_figure(table_csv, stem, point: str, comparisons_csv) -> None:
     plots.frontier(pd.read_csv(table_csv), stem, frontier_title(point, comparisons_csv))
 
 
+def _paired_frames(points: dict) -> dict:
+    """{point: (frontier_paired, frontier_below_always frames)} from {point: (their CSVs)}."""
+    return {point: tuple(pd.read_csv(p, keep_default_na=False, na_values=[""]) for p in csvs)
+            for point, csvs in points.items()}
+
+
 def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs: dict, reported_yaml,
-                 max_load: float, out_md, plan_yaml=None) -> None:
+                 max_load: float, out_md, plan_yaml=None, paired_csvs: dict | None = None) -> None:
     """results/environments.md from each environment's point files.
 
     ``names`` {point: title}, aligned with ``tables_ci`` and ``claims_csvs``;
     ``frontier_csvs`` {point: (frontier.csv, frontier_comparisons.csv, frontier_claims.csv,
     frontier.png)} for the points that have a frontier; ``plan_yaml`` the second stage's
-    plan (study.second_stage.plan), or None.
+    plan (study.second_stage.plan), or None; ``paired_csvs`` {point: (frontier_paired.csv,
+    frontier_below_always.csv)} of the frontier points whose per-seed data is published.
     """
     def frontier_files(point):
         if point not in frontier_csvs:
@@ -314,15 +321,14 @@ def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs:
         plan = read_yaml(plan_yaml)
         found = {env["point"]: env["comparisons"] for env in envs.values() if env["comparisons"] is not None}
         stage = study_report.second_stage_lines(plan, second_stage.changed_verdicts(plan, {}, found), "frontier")
-    write_text(out_md, environments_report.environments_markdown(envs, read_yaml(reported_yaml), max_load, stage))
+    write_text(out_md, environments_report.environments_markdown(envs, read_yaml(reported_yaml), max_load, stage,
+                                                                 _paired_frames(paired_csvs or {})))
 
 
 def paired_report(points: dict, max_load: float, out_md) -> None:
     """results/paired.md (``msgutil.reports.paired``): ``points`` {point: (frontier_paired.csv,
     frontier_below_always.csv)} in report order."""
-    frames = {point: tuple(pd.read_csv(p, keep_default_na=False, na_values=[""]) for p in csvs)
-              for point, csvs in points.items()}
-    write_text(out_md, paired_report_md.paired_markdown(frames, max_load))
+    write_text(out_md, paired_report_md.paired_markdown(_paired_frames(points), max_load))
 
 
 def report_page(md_path, out_html, title: str) -> None:
@@ -345,10 +351,9 @@ def findings(config: dict, reported_yaml="paper/reported.yaml") -> dict[str, dic
     table = pd.read_csv(out / "tables" / "comms.csv")
     wilcoxon, reported = read_json(out / "stats" / "handshake_wilcoxon.json"), read_yaml(reported_yaml)
     plan = config["study"]["second_stage"]["plan"]
-    paired_found = {p: tuple(pd.read_csv(study_dir / p / "stats" / name, keep_default_na=False, na_values=[""])
-                             for name in ("frontier_paired.csv", "frontier_below_always.csv"))
-                    for p in config["frontier"]["points"]
-                    if (study_dir / p / "stats" / "frontier_paired.csv").exists()}
+    paired_found = _paired_frames({
+        p: [study_dir / p / "stats" / name for name in ("frontier_paired.csv", "frontier_below_always.csv")]
+        for p in config["frontier"]["points"] if (study_dir / p / "stats" / "frontier_paired.csv").exists()})
     readme = findings_report.findings_markdown(study_claims, table, wilcoxon, reported, comparisons,
                                                float(fitted.group(1)), paired_found)
     results = {
