@@ -113,6 +113,31 @@ def plan_seeds(args) -> int:
     return 0
 
 
+def findings(args) -> int:
+    """Write the generated blocks of README.md and docs/results.md from the committed results
+    (``msgutil.stages.outputs.findings``), or with --check report whether they are current."""
+    from msgutil.reports.findings import block_of, replace_block  # noqa: PLC0415
+    from msgutil.stages import outputs  # noqa: PLC0415
+
+    stale = []
+    for doc, blocks in outputs.findings(config_mod.load(*(args.config or [DEFAULT_CONFIG]))).items():
+        path = Path(args.root) / doc
+        text = path.read_text()
+        stale += [f"{doc}: {name}" for name, block in blocks.items() if block_of(text, name) != block]
+        try:
+            for name, block in blocks.items():
+                text = replace_block(text, name, block)
+        except ValueError as err:
+            raise SystemExit(f"error: {path}: {err}") from None
+        if not args.check:
+            path.write_text(text)
+    if args.check and stale:
+        print("not what the committed results give (run `msgutil findings`): " + "; ".join(stale))
+        return 1
+    print("the generated blocks are current" if args.check else "wrote the generated blocks")
+    return 0
+
+
 def publish(args) -> int:
     """Publish the collected tables of finished output roots (``msgutil.experiment.published``)."""
     from msgutil.experiment import published  # noqa: PLC0415 - `simulate` needs no pandas
@@ -153,6 +178,12 @@ def build_parser() -> argparse.ArgumentParser:
                       help="run the plan at these study points only (the others keep study.seeds)")
     plan.add_argument("--out", default="config/second_stage.yaml")
     plan.set_defaults(func=plan_seeds)
+
+    found = sub.add_parser("findings", help="write the numbers of README.md and docs/results.md from the committed results")
+    found.add_argument("--config", action="append", help=f"config YAML, repeatable (default {DEFAULT_CONFIG})")
+    found.add_argument("--root", default=".", help="the directory of README.md and docs/ (default: .)")
+    found.add_argument("--check", action="store_true", help="exit 1 if a generated block is not current")
+    found.set_defaults(func=findings)
 
     pub = sub.add_parser("publish", help="publish output roots' collected per-seed data (docs/data.md)")
     pub.add_argument("--config", action="append", help=f"config YAML, repeatable (default {DEFAULT_CONFIG})")

@@ -8,6 +8,8 @@
 # frontier claims (msgutil.stats.controls).
 # Stages: frontier_thresholds (msgutil.stages.calibration), frontier_table, frontier_figure,
 # environments_report (msgutil.stages.outputs; msgutil.stats.frontier, msgutil.reports.environments).
+# paired_report (msgutil.stages.outputs; msgutil.reports.paired): the paired comparisons of the
+# frontier points whose per-seed data is published (PUBLISHED_FRONTIERS).
 
 
 rule frontier_thresholds:
@@ -82,7 +84,8 @@ rule frontier_table:
 
 rule frontier_figure:
     input:
-        "{root}/tables/frontier.csv",
+        table="{root}/tables/frontier.csv",
+        comparisons="{root}/stats/frontier_comparisons.csv",
     output:
         "{root}/figures/frontier.pdf",
         report(
@@ -97,8 +100,34 @@ rule frontier_figure:
     threads: BLAS_THREADS
     resources:
         mem_mb=1000,
+    params:
+        point=lambda w: ROOT_NAMES[w.root],
     script:
         "../scripts/frontier_figure.py"
+
+
+rule paired_report:
+    input:
+        paired=[f"{root}/stats/frontier_paired.csv" for root in PUBLISHED_FRONTIERS],
+        below_always=[
+            f"{root}/stats/frontier_below_always.csv" for root in PUBLISHED_FRONTIERS
+        ],
+    output:
+        PAIRED_REPORT,
+    log:
+        f"{STUDY_DIR}/logs/paired_report.log",
+    conda:
+        ENV
+    threads: BLAS_THREADS
+    resources:
+        mem_mb=1000,
+    params:
+        points=[ROOT_NAMES[root] for root in PUBLISHED_FRONTIERS],
+        max_load=config["mission"]["n_robots"]
+        * (config["mission"]["n_robots"] - 1)
+        * config["mission"]["budget"],
+    script:
+        "../scripts/paired_report.py"
 
 
 rule environments_report:
@@ -123,12 +152,12 @@ rule environments_report:
             f"{root}/figures/frontier.png" for root in ENVIRONMENT_FRONTIERS.values()
         ],
         plan=SECOND_STAGE_PLAN,
+        paired=[f"{root}/stats/frontier_paired.csv" for root in PUBLISHED_FRONTIERS],
+        below_always=[
+            f"{root}/stats/frontier_below_always.csv" for root in PUBLISHED_FRONTIERS
+        ],
     output:
-        report(
-            ENVIRONMENTS_REPORT,
-            caption="../report/environments.rst",
-            category="Frontier",
-        ),
+        ENVIRONMENTS_REPORT,
     log:
         f"{STUDY_DIR}/logs/environments_report.log",
     conda:
@@ -139,6 +168,7 @@ rule environments_report:
     params:
         names=ENVIRONMENTS,
         frontier_points=list(ENVIRONMENT_FRONTIERS),
+        paired_points=[ROOT_NAMES[root] for root in PUBLISHED_FRONTIERS],
         max_load=config["mission"]["n_robots"]
         * (config["mission"]["n_robots"] - 1)
         * config["mission"]["budget"],

@@ -242,6 +242,17 @@ STUDY_CLAIMS = f"{STUDY_DIR}/claims.csv"
 STUDY_MAP = expand(f"{_STUDY_TOP}/figures/claims_map.{{ext}}", ext=["pdf", "png"])
 STUDY_REPORT = f"{_STUDY_TOP}/study.md"
 ENVIRONMENTS_REPORT = f"{_STUDY_TOP}/environments.md"
+# The Markdown reports as pages of the HTML report, written by report_page (git-ignored):
+# page stem -> (its Markdown report, its category in the report).
+PAGE_SOURCES = {
+    f"{RESULTS}/pages/comms": (f"{RESULTS}/tables/comms.md", "Table I"),
+    f"{RESULTS}/pages/replication": (REPORT, "Replication"),
+    f"{_STUDY_TOP}/pages/study": (STUDY_REPORT, "Study"),
+    f"{_STUDY_TOP}/pages/environments": (ENVIRONMENTS_REPORT, "Frontier"),
+}
+DEFAULT_PAGES = [f"{RESULTS}/pages/{name}.html" for name in ("comms", "replication")]
+STUDY_PAGES = [f"{_STUDY_TOP}/pages/study.html"]
+FRONTIER_PAGES = [f"{_STUDY_TOP}/pages/environments.html"]
 
 
 def point_outputs(root):
@@ -268,19 +279,25 @@ FRONTIER_FILES = [
 ]
 
 
+# The frontier points whose point and frontier roots are all published: their frontier
+# statistics rest on published data alone, and the paired report covers them.
+PUBLISHED_FRONTIERS = [
+    root
+    for root in FRONTIER_POINTS
+    if root in PUBLISHED and all(r in PUBLISHED for r in frontier_of(root))
+]
+PAIRED_REPORT = f"{_STUDY_TOP}/paired.md"
+
+
 def reanalysis_outputs():
     """The statistics that rest on published data alone: every published study point's
-    (point_outputs) and, where a frontier point and all its frontier roots are published,
-    its frontier's (FRONTIER_FILES)."""
+    (point_outputs), every published frontier's (FRONTIER_FILES) and the paired report.
+    """
     points = [root for root in STUDY_ROOTS if root in PUBLISHED]
-    frontiers = [
-        root
-        for root in FRONTIER_POINTS
-        if root in PUBLISHED and all(r in PUBLISHED for r in frontier_of(root))
+    outputs = [out for root in points for out in point_outputs(root)] + [
+        f"{root}/{name}" for root in PUBLISHED_FRONTIERS for name in FRONTIER_FILES
     ]
-    return [out for root in points for out in point_outputs(root)] + [
-        f"{root}/{name}" for root in frontiers for name in FRONTIER_FILES
-    ]
+    return outputs + ([PAIRED_REPORT] if PUBLISHED_FRONTIERS else [])
 
 
 annotated = report  # the name `report` cannot start a line inside a function here

@@ -18,9 +18,7 @@ import pandas as pd
 import seaborn as sns
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from matplotlib.patches import Patch, Rectangle
 
-from msgutil.stats import claims as claim_verdicts
 from msgutil.files import atomic_path
 from msgutil.stats.analysis import (
     format_number,
@@ -40,15 +38,6 @@ METHOD_COLOURS = {  # from seaborn's "colorblind" palette; Always (the baseline)
     "never": "#d55e00",
     "reward": "#cc78bc",
 }
-VERDICT_COLOURS = {  # a fixed legend: green where a claim holds, red where it fails, purple: no effect beyond δ
-    claim_verdicts.REPRODUCED: "#1a9850",
-    claim_verdicts.DIRECTION_HOLDS: "#a6d96a",
-    claim_verdicts.NEGLIGIBLE: "#b2abd2",
-    claim_verdicts.INCONCLUSIVE: "#fee08b",
-    claim_verdicts.CONTRADICTED: "#d73027",
-    claim_verdicts.NOT_EVALUABLE: "#e0e0e0",
-    claim_verdicts.MATCHED: "#9ecae1",
-}
 ROBOT_COLOURS = sns.color_palette("tab10", 10).as_hex()
 ATTEMPTED_COLOUR = "tab:blue"
 SUCCESSFUL_COLOUR = "tab:orange"
@@ -61,11 +50,12 @@ STYLE = {
 PNG_DPI = 150
 
 
-CONTROL_GREYS = {"distance": "0.35", "random": "0.65"}  # the controls are drawn in grey
+# The controls: two more colours of the colour-blind palette (dashed on the frontier).
+CONTROL_COLOURS = {"distance": "#de8f05", "random": "#56b4e9"}
 
 
 def _colour(method: str) -> str:
-    return METHOD_COLOURS.get(method, CONTROL_GREYS.get(method, "0.4"))
+    return METHOD_COLOURS.get(method, CONTROL_COLOURS.get(method, "0.4"))
 
 
 def _save(fig: Figure, stem) -> tuple[Path, Path]:
@@ -212,11 +202,16 @@ def example_paths(field, paths_by_method: dict, stem, title: str) -> tuple[Path,
         return _save(fig, stem)
 
 
+DODGE = 0.06  # the handshake figure's horizontal offset between methods' columns
+
+
 def handshake(cells: pd.DataFrame, stats: dict, stem) -> tuple[Path, Path]:
     """Final RMSE without vs with oracle handshake, paired per cell (paper Fig. handshake).
 
     ``stats`` is ``analysis.handshake_wilcoxon`` output; the bar shows "*" when its
-    headline p <= 0.05, else "n.s.", and is annotated with that T and p.
+    headline p <= 0.05, else "n.s.", and is annotated with that T and p and the number of
+    pairs that are exact ties. Each method's points sit in a column of their own (``DODGE``
+    apart), so equal RMSEs of different methods do not hide one another.
     """
     pairs = handshake_pairs(cells)
     headline = stats[stats["headline"]]
@@ -227,12 +222,13 @@ def handshake(cells: pd.DataFrame, stats: dict, stem) -> tuple[Path, Path]:
         data = [pairs["rmse_no_handshake"].to_numpy(), pairs["rmse_handshake"].to_numpy()]
         ax.boxplot(data, positions=[0, 1], widths=0.35, showfliers=False,
                    medianprops={"color": "black"}, boxprops={"color": "0.3"})
-        for method in order:
+        for k, method in enumerate(order):
             p = pairs[pairs["method"] == method]
+            x0, x1 = 0.2 + DODGE * k, 0.8 - DODGE * (len(order) - 1 - k)
             for y0, y1 in zip(p["rmse_no_handshake"], p["rmse_handshake"]):
-                ax.plot([0.22, 0.78], [y0, y1], color=_colour(method), alpha=0.55, linewidth=0.9)
-            ax.scatter(np.full(len(p), 0.22), p["rmse_no_handshake"], s=10, color=_colour(method), zorder=3)
-            ax.scatter(np.full(len(p), 0.78), p["rmse_handshake"], s=10, color=_colour(method), zorder=3,
+                ax.plot([x0, x1], [y0, y1], color=_colour(method), alpha=0.55, linewidth=0.9)
+            ax.scatter(np.full(len(p), x0), p["rmse_no_handshake"], s=10, color=_colour(method), zorder=3)
+            ax.scatter(np.full(len(p), x1), p["rmse_handshake"], s=10, color=_colour(method), zorder=3,
                        label=DISPLAY_NAMES.get(method, method))
         top = max(pairs["rmse_no_handshake"].max(), pairs["rmse_handshake"].max())
         span = top - min(pairs["rmse_no_handshake"].min(), pairs["rmse_handshake"].min())
@@ -242,41 +238,13 @@ def handshake(cells: pd.DataFrame, stats: dict, stem) -> tuple[Path, Path]:
         ax.text(0.5, bar + 0.01 * span, mark, ha="center", va="bottom", fontsize="large")
         ax.set_ylim(top=bar + 0.25 * span)
         ax.text(0.5, 0.97, f"One-sided Wilcoxon ({stats['headline']}): T = {format_number(headline['T'])}, "
-                f"p = {format_number(headline['p'], '.3g')}, n = {stats['n_pairs']}",
+                f"p = {format_number(headline['p'], '.3g')}, n = {stats['n_pairs']}\n"
+                f"{stats['n_zero_differences']} of {stats['n_pairs']} pairs are exact ties",
                 transform=ax.transAxes, ha="center", va="top", fontsize="small")
         ax.set_xticks([0, 1], ["No handshake", "Oracle handshake"])
         ax.set_xlim(-0.5, 1.5)
         ax.set_ylabel("Final quantile RMSE")
         fig.legend(loc="outside right center", frameon=False)
-        return _save(fig, stem)
-
-
-def claims_map(claims: pd.DataFrame, stem) -> tuple[Path, Path]:
-    """Claims (rows) x study points (columns), coloured by verdict, the estimate written in each cell.
-
-    ``claims`` is ``claims.point_claims`` output of one or more points (concatenated).
-    """
-    verdicts = claim_verdicts.claims_wide(claims, "verdict")
-    estimates = claim_verdicts.claims_wide(claims, "estimate")
-    n_claims, n_points = verdicts.shape
-    with matplotlib.rc_context(STYLE):
-        fig = _figure(figsize=(2.0 + 1.1 * n_points, 1.2 + 0.38 * n_claims))
-        ax = fig.subplots()
-        for i, claim in enumerate(verdicts.index):
-            for j, point in enumerate(verdicts.columns):
-                level = verdicts.iloc[i, j]
-                colour = VERDICT_COLOURS.get(level, "white")  # white: the point lacks this claim
-                ax.add_patch(Rectangle((j - 0.5, i - 0.5), 1, 1, facecolor=colour, edgecolor="white"))
-                if isinstance(level, str):
-                    ax.text(j, i, format_number(estimates.iloc[i, j], ".3g"), ha="center", va="center",
-                            fontsize="x-small")
-        ax.set_xlim(-0.5, n_points - 0.5)
-        ax.set_ylim(n_claims - 0.5, -0.5)
-        ax.set_xticks(range(n_points), verdicts.columns, rotation=45, ha="right")
-        ax.set_yticks(range(n_claims), verdicts.index)
-        ax.grid(False)
-        handles = [Patch(facecolor=c, edgecolor="0.6", label=level) for level, c in VERDICT_COLOURS.items()]
-        fig.legend(handles=handles, loc="outside upper center", ncols=3, frameon=False, fontsize="small")
         return _save(fig, stem)
 
 
@@ -318,8 +286,8 @@ FRONTIER_LABELS = {  # RMSE reading (stats.frontier.ERROR_COLUMNS) -> its axis l
 
 
 # Users' methods on the frontier: the colour-blind palette's colours that no paper method
-# uses and markers that no other curve uses, solid (the controls are grey and dashed).
-USER_COLOURS = ("#de8f05", "#56b4e9", "#ca9161", "#fbafe4", "#ece133")
+# and no control uses and markers that no other curve uses, solid (the controls are dashed).
+USER_COLOURS = ("#ca9161", "#fbafe4", "#ece133")
 USER_MARKERS = ("*", "h", "<", ">", "p", "8")
 # Every other curve's marker: each paper method and each control its own.
 FRONTIER_MARKERS = {"action": "o", "reward": "^", "ego_reward": "v", "always": "s", "never": "D",
@@ -328,7 +296,7 @@ FRONTIER_MARKERS = {"action": "o", "reward": "^", "ego_reward": "v", "always": "
 
 def frontier_style(method: str, swept: bool, users: list[str]) -> dict:
     """{color, marker, ls} of a method's frontier curve: the paper's methods in their
-    colours, the controls in two greys and dashed, each with a marker of its own
+    colours, the controls in theirs and dashed, each with a marker of its own
     (FRONTIER_MARKERS), and users' methods (``users``, in legend order) each a colour of
     USER_COLOURS and a marker of USER_MARKERS, solid. ``swept``: whether it has a curve
     (the unswept Always and Never are points)."""
@@ -336,15 +304,15 @@ def frontier_style(method: str, swept: bool, users: list[str]) -> dict:
         i = users.index(method)
         return {"color": USER_COLOURS[i % len(USER_COLOURS)], "marker": USER_MARKERS[i % len(USER_MARKERS)], "ls": "-"}
     return {"color": _colour(method), "marker": FRONTIER_MARKERS.get(method, "o" if swept else "s"),
-            "ls": "--" if method in CONTROL_GREYS else "-"}
+            "ls": "--" if method in CONTROL_COLOURS else "-"}
 
 
-def frontier(table: pd.DataFrame, stem) -> tuple[Path, Path]:
+def frontier(table: pd.DataFrame, stem, title: str | None = None) -> tuple[Path, Path]:
     """Attempted load (x) against the RMSE change vs Always (y), one panel per RMSE reading the
     table holds (the paper's quantile RMSE in the first row, the added field RMSE in the
     second): one line per swept method through its percentiles with 95% CI bars on both axes,
-    Always and Never as points (``frontier_style``)."""
-    users = [m for m in method_order(table["method"]) if m not in METHOD_COLOURS and m not in CONTROL_GREYS]
+    Always and Never as points (``frontier_style``); ``title`` above the panels."""
+    users = [m for m in method_order(table["method"]) if m not in METHOD_COLOURS and m not in CONTROL_COLOURS]
     panels = {reading: columns for reading, columns in ERROR_COLUMNS.items() if set(columns) <= set(table.columns)}
     n_rows = -(-len(panels) // 2)
     with matplotlib.rc_context(STYLE):
@@ -365,6 +333,8 @@ def frontier(table: pd.DataFrame, stem) -> tuple[Path, Path]:
             ax.set_xlabel("Attempted transmissions per mission (network load)")
             ax.set_ylabel(FRONTIER_LABELS[reading])
         ax.legend(frameon=True, fontsize="small")
+        if title:
+            fig.suptitle(title)
         return _save(fig, stem)
 
 

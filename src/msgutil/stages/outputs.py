@@ -21,6 +21,10 @@ lazy_import(
     "msgutil.reports.environments",
     "msgutil.reports.replication",
     "msgutil.reports.study",
+    "msgutil.reports.findings",
+    "msgutil.reports.claims_map",
+    "msgutil.reports.pages",
+    "msgutil.reports.results_doc",
     "msgutil.stats.claims",
     "msgutil.stats.inference",
     "msgutil.stats.frontier",
@@ -31,7 +35,9 @@ import pandas as pd
 
 from msgutil.stats import analysis, claims, controls as control_stats, frontier, inference, paired, second_stage
 from msgutil.experiment import cells as experiment
-from msgutil.reports import environments as environments_report, plots, replication as report, study as study_report
+from msgutil.reports import claims_map, environments as environments_report, findings as findings_report, plots
+from msgutil.reports import pages, paired as paired_report_md, replication as report, results_doc
+from msgutil.reports import study as study_report
 from msgutil.config import MATCHED, TEAM_MATCHED
 from msgutil.data.field import Field
 from msgutil.files import atomic_path, read_json, read_yaml, write_text
@@ -125,7 +131,7 @@ def study(points: list[str], claims_csvs, table_ci_csvs, reported_yaml, match_ya
     reported = read_yaml(reported_yaml)
     _write_csv(frame, out_claims_csv)
     write_text(out_md, study_report.study_markdown(frame, tables, matched, reported, readings, stage))
-    plots.claims_map(frame, claims_map_stem)
+    claims_map.draw(frame, claims_map_stem)
 
 
 def figure(name: str, inputs, stem, example: dict | None = None) -> None:
@@ -265,19 +271,33 @@ def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dic
     _write_csv(pd.concat(below, ignore_index=True), out_paired["below_always"])
 
 
-def frontier_figure(table_csv, stem) -> None:
-    """Attempted load against RMSE change, one line per method with its 95% bands."""
-    plots.frontier(pd.read_csv(table_csv), stem)
+def frontier_title(point: str, comparisons_csv) -> str:
+    """A frontier figure's title: its point and its seeds (frontier_comparisons.csv's n_seeds)."""
+    seeds = pd.read_csv(comparisons_csv)["n_seeds"].dropna().astype(int).unique()
+    return f"Load-accuracy frontier at {point}, {', '.join(map(str, seeds))} seeds"
+
+
+def frontier_figure(table_csv, stem, point: str, comparisons_csv) -> None:
+    """Attempted load against RMSE change, one line per method with its 95% bands, titled
+    with the point and its seeds."""
+    plots.frontier(pd.read_csv(table_csv), stem, frontier_title(point, comparisons_csv))
+
+
+def _paired_frames(points: dict) -> dict:
+    """{point: (frontier_paired, frontier_below_always frames)} from {point: (their CSVs)}."""
+    return {point: tuple(pd.read_csv(p, keep_default_na=False, na_values=[""]) for p in csvs)
+            for point, csvs in points.items()}
 
 
 def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs: dict, reported_yaml,
-                 max_load: float, out_md, plan_yaml=None) -> None:
+                 max_load: float, out_md, plan_yaml=None, paired_csvs: dict | None = None) -> None:
     """results/environments.md from each environment's point files.
 
     ``names`` {point: title}, aligned with ``tables_ci`` and ``claims_csvs``;
     ``frontier_csvs`` {point: (frontier.csv, frontier_comparisons.csv, frontier_claims.csv,
     frontier.png)} for the points that have a frontier; ``plan_yaml`` the second stage's
-    plan (study.second_stage.plan), or None.
+    plan (study.second_stage.plan), or None; ``paired_csvs`` {point: (frontier_paired.csv,
+    frontier_below_always.csv)} of the frontier points whose per-seed data is published.
     """
     def frontier_files(point):
         if point not in frontier_csvs:
@@ -301,4 +321,48 @@ def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs:
         plan = read_yaml(plan_yaml)
         found = {env["point"]: env["comparisons"] for env in envs.values() if env["comparisons"] is not None}
         stage = study_report.second_stage_lines(plan, second_stage.changed_verdicts(plan, {}, found), "frontier")
-    write_text(out_md, environments_report.environments_markdown(envs, read_yaml(reported_yaml), max_load, stage))
+    write_text(out_md, environments_report.environments_markdown(envs, read_yaml(reported_yaml), max_load, stage,
+                                                                 _paired_frames(paired_csvs or {})))
+
+
+def paired_report(points: dict, max_load: float, out_md) -> None:
+    """results/paired.md (``msgutil.reports.paired``): ``points`` {point: (frontier_paired.csv,
+    frontier_below_always.csv)} in report order."""
+    write_text(out_md, paired_report_md.paired_markdown(_paired_frames(points), max_load))
+
+
+def report_page(md_path, out_html, title: str) -> None:
+    """A Markdown report as an HTML page of the Snakemake report (``msgutil.reports.pages``);
+    ``title`` heads a report that has no heading of its own."""
+    write_text(out_html, pages.html_page(Path(md_path).read_text(), title))
+
+
+def findings(config: dict, reported_yaml="paper/reported.yaml") -> dict[str, dict[str, str]]:
+    """The generated blocks of the user docs, {document: {block name: Markdown}}, from the
+    committed results of ``config``: the README's findings (``msgutil.reports.findings``) and
+    docs/results.md's numbers (``msgutil.reports.results_doc``)."""
+    out, study_dir = Path(config["output"]["dir"]), Path(config["study"]["dir"])
+    fitted = re.search(r'"length_scale_m": ([0-9.eE+-]+)', (out / "replication.md").read_text())
+    if fitted is None:
+        raise ValueError(f"{out / 'replication.md'}: no fitted GP length scale (length_scale_m)")
+    comparisons = {p: pd.read_csv(study_dir / p / "stats" / "frontier_comparisons.csv")
+                   for p in config["frontier"]["points"]}
+    study_claims = pd.read_csv(study_dir / "claims.csv")
+    table = pd.read_csv(out / "tables" / "comms.csv")
+    wilcoxon, reported = read_json(out / "stats" / "handshake_wilcoxon.json"), read_yaml(reported_yaml)
+    plan = config["study"]["second_stage"]["plan"]
+    paired_found = _paired_frames({
+        p: [study_dir / p / "stats" / name for name in ("frontier_paired.csv", "frontier_below_always.csv")]
+        for p in config["frontier"]["points"] if (study_dir / p / "stats" / "frontier_paired.csv").exists()})
+    readme = findings_report.findings_markdown(study_claims, table, wilcoxon, reported, comparisons,
+                                               float(fitted.group(1)), paired_found)
+    results = {
+        "table-one": results_doc.table_one((out / "tables" / "comms.md").read_text(), table, wilcoxon, reported),
+        "study-verdicts": results_doc.study_table(study_claims),
+        "margins": results_doc.margins(study_claims),
+        "frontier": results_doc.frontier(comparisons),
+    }
+    if plan:
+        results["second-stage"] = results_doc.second_stage(
+            read_yaml(plan), read_yaml(Path(plan).parent / "second_stage.yaml"), study_claims, comparisons)
+    return {"README.md": {"findings": readme}, "docs/results.md": results}

@@ -32,8 +32,8 @@ from msgutil.stats import controls, inference
 from msgutil.stats import margins as mg
 from msgutil.stats.frontier import FrontierDraws
 
-BETTER, WORSE, EQUIVALENT, UNDECIDED = "better", "worse", "equivalent", "undecided"
-NO_COMMON_LOAD = controls.NO_COMMON_LOAD
+BETTER, WORSE, EQUIVALENT, UNDECIDED, NO_COMMON_LOAD = (controls.BETTER, controls.WORSE, controls.EQUIVALENT,
+                                                        controls.UNDECIDED, controls.NO_COMMON_LOAD)
 LOAD = "attempted_mean"
 
 
