@@ -242,6 +242,7 @@ STUDY_CLAIMS = f"{STUDY_DIR}/claims.csv"
 STUDY_MAP = expand(f"{_STUDY_TOP}/figures/claims_map.{{ext}}", ext=["pdf", "png"])
 STUDY_REPORT = f"{_STUDY_TOP}/study.md"
 ENVIRONMENTS_REPORT = f"{_STUDY_TOP}/environments.md"
+PAIRED_REPORT = f"{_STUDY_TOP}/paired.md"
 # The Markdown reports as pages of the HTML report, written by report_page (git-ignored):
 # page stem -> (its Markdown report, its category in the report).
 PAGE_SOURCES = {
@@ -249,6 +250,7 @@ PAGE_SOURCES = {
     f"{RESULTS}/pages/replication": (REPORT, "Replication"),
     f"{_STUDY_TOP}/pages/study": (STUDY_REPORT, "Study"),
     f"{_STUDY_TOP}/pages/environments": (ENVIRONMENTS_REPORT, "Frontier"),
+    f"{_STUDY_TOP}/pages/paired": (PAIRED_REPORT, "Frontier"),
 }
 DEFAULT_PAGES = [f"{RESULTS}/pages/{name}.html" for name in ("comms", "replication")]
 STUDY_PAGES = [f"{_STUDY_TOP}/pages/study.html"]
@@ -286,7 +288,10 @@ PUBLISHED_FRONTIERS = [
     for root in FRONTIER_POINTS
     if root in PUBLISHED and all(r in PUBLISHED for r in frontier_of(root))
 ]
-PAIRED_REPORT = f"{_STUDY_TOP}/paired.md"
+# The paired report and its page, where a frontier is published.
+PAIRED_OUTPUTS = (
+    [PAIRED_REPORT, f"{_STUDY_TOP}/pages/paired.html"] if PUBLISHED_FRONTIERS else []
+)
 
 
 def reanalysis_outputs():
