@@ -391,9 +391,9 @@ def test_a_published_point_regenerates_without_simulating_and_adding_a_seed_simu
     before = {p: p.read_bytes() for p in (root / "stats").iterdir()}
     # the committed statistics are up to date: regenerating them from the data takes --forcerun collect
     assert "Nothing to be done" in snakemake(cwd, "-n", "study", "frontier", "--cores", "2", *STUDY).stdout
-    counts = planned_jobs(snakemake(cwd, "-n", "study", "frontier", "--cores", "2", *STUDY, "--forcerun", "collect"))
-    assert simulate_jobs(counts) == 0 and counts["collect"] > 1 and counts["point_statistics"] > 1
-    snakemake(cwd, "study", "frontier", "--cores", "2", "--quiet", *STUDY, "--forcerun", "collect")
+    counts = planned_jobs(snakemake(cwd, "-n", "reanalysis", "--cores", "2", *STUDY, "--forcerun", "collect"))
+    assert simulate_jobs(counts) == 0 and counts["collect"] == 1 and counts["point_statistics"] == 1
+    snakemake(cwd, "reanalysis", "--cores", "2", "--quiet", *STUDY, "--forcerun", "collect")
     assert {name: (root / "collected" / f"{name}.parquet").read_bytes() for name in original} == original
     assert {p: p.read_bytes() for p in (root / "stats").iterdir()} == before
     assert not (root / "cells").exists()
