@@ -6,6 +6,8 @@ from numpy.testing import assert_allclose, assert_array_equal
 from sklearn.gaussian_process import GaussianProcessRegressor
 from sklearn.gaussian_process.kernels import RBF, ConstantKernel
 
+from msgutil.sim import gp as gp_module
+from msgutil.sim import kernels
 from msgutil.sim.gp import Hyper, Lattice, LatticeGP, SampleMeanGP
 from msgutil.sim.reference import DenseGP
 
@@ -308,12 +310,16 @@ def test_whitened_continues_from_a_grandparents_memo(small_lattice, monkeypatch)
     grandparent = LatticeGP(small_lattice).extend(rows[:7], cols[:7], y[:7])
     grandparent.whitened(*target)
     child = grandparent.extend(rows[7:11], cols[7:11], y[7:11]).extend(rows[11:], cols[11:], y[11:])
-    asked = []
-    kernel = Lattice.kernel
-    monkeypatch.setattr(Lattice, "kernel", lambda self, *args: asked.append(len(args[0])) or kernel(self, *args))
+    asked = []  # the rows each substitution gathers and solves: those below the known ones
+
+    def forward_points(blocks, s2_ky, kx, rows_x, cols_x, rows, cols, known):
+        asked.append(len(rows_x) - (0 if known is None else len(known)))
+        return kernels.forward_points(blocks, s2_ky, kx, rows_x, cols_x, rows, cols, known)
+
+    monkeypatch.setattr(gp_module, "forward_points", forward_points)
     got = child.whitened(*target)
     assert asked == [child.n - grandparent.n]  # only the rows added since the grandparent
-    assert_allclose(got, np.linalg.solve(child.chol, kernel(small_lattice, child.rows, child.cols, *target)),
+    assert_allclose(got, np.linalg.solve(child.chol, small_lattice.kernel(child.rows, child.cols, *target)),
                     rtol=1e-10, atol=1e-13)
 
 

@@ -196,3 +196,148 @@ def test_kde_exponents_equal_numpys_four_operations(seed, n, bandwidth):
     oracle = np.multiply(z, -0.5)
     oracle *= z
     np.testing.assert_array_equal(kernels.kde_exponents(at, values, bandwidth), oracle)
+
+
+def _gather_numpy(lattice, ra, ca, rb, cb):
+    """K(a, b) = s^2 Ky[ra, rb] * Kx[ca, cb] by two takes and a product (the gather's oracle)."""
+    return (lattice.hyper.signal_var * lattice.Ky).take(rb, 1).take(ra, 0) * lattice.Kx.take(cb, 1).take(ca, 0)
+
+
+def _points(rng, lattice, n):
+    ny, nx = lattice.shape
+    return rng.integers(0, ny, n).astype(np.intp), rng.integers(0, nx, n).astype(np.intp)
+
+
+def _forward_points_numpy(lattice, blocks, rows_x, cols_x, rows, cols, known):
+    """L^-1 K(X, P) as the model computed it in numpy: the gather below the known rows, then the substitution."""
+    done = 0 if known is None else len(known)
+    rhs = _gather_numpy(lattice, rows_x[done:], cols_x[done:], rows, cols)
+    return _forward_numpy(blocks, rhs, np.empty((0, len(rows))) if known is None else known)
+
+
+def _same_bits(a, b):
+    return a.shape == b.shape and a.dtype == b.dtype and np.ascontiguousarray(a).tobytes() == np.ascontiguousarray(b).tobytes()
+
+
+@given(st.integers(0, 2**32 - 1), st.lists(st.integers(1, 30), min_size=1, max_size=5), st.integers(0, 40),
+       st.integers(0, 5))
+@settings(max_examples=40, deadline=None)
+def test_forward_points_equals_the_gather_and_the_numpy_substitution(seed, sizes, m, known_blocks):
+    rng = np.random.default_rng(seed)
+    lattice = _lattice(rng, 11, 13)
+    _, blocks = _blocks(rng, sizes)
+    rows_x, cols_x = _points(rng, lattice, sum(sizes))
+    rows, cols = _points(rng, lattice, m)
+    done = sum(sizes[:min(known_blocks, len(sizes))])
+    full = _forward_points_numpy(lattice, blocks, rows_x, cols_x, rows, cols, None)
+    known = None if known_blocks == 0 else full[:done].copy()
+    got = kernels.forward_points(blocks, lattice.hyper.signal_var * lattice.Ky, lattice.Kx, rows_x, cols_x, rows, cols,
+                                 known)
+    assert _same_bits(got, _forward_points_numpy(lattice, blocks, rows_x, cols_x, rows, cols, known))
+    assert _same_bits(got, full)  # continuing from the known rows changes nothing
+
+
+@pytest.mark.parametrize(
+    ("sizes", "m", "known_blocks"),
+    [
+        ([25, 25, 25], 100, 0),  # the simulator's shapes: 25-point footprints, 4 candidate cells
+        ([25, 25, 25], 25, 2),  # continued from an ancestor's rows
+        ([25], 25, 1),  # every row known: nothing left to substitute
+        ([4, 1], 3, 0),  # a one-row block
+        ([5], 0, 0),  # no points P
+        ([3, 4], 1, 0),  # one point P
+    ],
+)
+def test_forward_points_equals_the_numpy_substitution_on_fixed_shapes(sizes, m, known_blocks):
+    rng = np.random.default_rng(sum(sizes) * 100 + m)
+    lattice = _lattice(rng, 11, 13)
+    _, blocks = _blocks(rng, sizes)
+    rows_x, cols_x = _points(rng, lattice, sum(sizes))
+    rows, cols = _points(rng, lattice, m)
+    known = None
+    if known_blocks:
+        known = _forward_points_numpy(lattice, blocks, rows_x, cols_x, rows, cols, None)[:sum(sizes[:known_blocks])]
+    got = kernels.forward_points(blocks, lattice.hyper.signal_var * lattice.Ky, lattice.Kx, rows_x, cols_x, rows, cols,
+                                 known)
+    assert _same_bits(got, _forward_points_numpy(lattice, blocks, rows_x, cols_x, rows, cols, known))
+
+
+def test_forward_points_rejects_points_that_do_not_fit():
+    rng = np.random.default_rng(6)
+    lattice = _lattice(rng)
+    _, blocks = _blocks(rng, [3, 3])
+    s2_ky, kx = lattice.hyper.signal_var * lattice.Ky, lattice.Kx
+    rows_x, cols_x = _points(rng, lattice, 6)
+    rows, cols = _points(rng, lattice, 2)
+    with pytest.raises(ValueError, match="differ in length"):
+        kernels.forward_points(blocks, s2_ky, kx, rows_x, cols_x[:5], rows, cols, None)
+    with pytest.raises(ValueError, match="7 known rows for a model of 6 points"):
+        kernels.forward_points(blocks, s2_ky, kx, rows_x, cols_x, rows, cols, np.zeros((7, 2)))
+    with pytest.raises(ValueError, match="row 2 is inside the block"):
+        kernels.forward_points(blocks, s2_ky, kx, rows_x, cols_x, rows, cols, np.zeros((2, 2)))
+
+
+def _variances_numpy(v, prior):
+    return prior - np.einsum("ij,ij->j", v, v)
+
+
+@given(st.integers(0, 2**32 - 1), st.integers(0, 120), st.integers(0, 40), st.integers(0, 40), st.floats(0.01, 5.0))
+@settings(max_examples=60, deadline=None)
+def test_variances_equal_numpys_einsum(seed, n, m, offset, scale):
+    """On the whitened arrays as the model hands them over: whole C-contiguous arrays and
+    slices of their columns (``whitened_sets``), including one column, one row and none."""
+    rng = np.random.default_rng(seed)
+    whole = rng.normal(size=(n, m + offset)) * scale
+    prior = float(rng.uniform(0.1, 2.0))
+    for v in (whole, whole[:, offset:], whole[:, :m], whole[:, offset // 2:offset // 2 + 1]):
+        got = kernels.variances(v, prior)
+        assert _same_bits(got, _variances_numpy(v, prior))
+
+
+@pytest.mark.parametrize("layout", ["C", "F", "one column", "one row", "empty", "every other column", "reversed"])
+def test_variances_equal_numpys_einsum_on_every_layout(layout):
+    """The elementwise loop where numpy's einsum runs it; numpy's own reduction elsewhere."""
+    rng = np.random.default_rng(7)
+    a = rng.normal(size=(50, 30))
+    v = {"C": a, "F": np.asfortranarray(a), "one column": a[:, 3:4], "one row": a[4:5], "empty": a[:0],
+         "every other column": a[:, ::2], "reversed": a[::-1]}[layout]
+    assert _same_bits(kernels.variances(v, 0.7), _variances_numpy(v, 0.7))
+
+
+def _numpy_forward(self, rows, cols, known=None):
+    """LatticeGP._forward as numpy computed it: np.empty, the known rows, the gather, the substitution."""
+    done = 0 if known is None else len(known)
+    out = np.empty((self.n, len(rows)))
+    if done:
+        out[:done] = known
+    kernels.forward_blocks(self.blocks, self.lattice.kernel(self.rows[done:], self.cols[done:], rows, cols), out, done)
+    return out
+
+
+def _numpy_variances(self, point_sets):
+    """LatticeGP.variances with numpy's einsum."""
+    prior = self.lattice.hyper.signal_var
+    if not self.n:
+        return [np.full(len(rows), prior) for rows, _ in point_sets]
+    return [_variances_numpy(v, prior) for v in self.whitened_sets(point_sets)]
+
+
+@pytest.mark.parametrize(("method", "n_robots", "handshake"),
+                         [("action", 2, False), ("action", 4, True), ("reward", 3, False), ("ego_reward", 3, True)])
+def test_a_mission_is_bit_for_bit_the_one_the_numpy_steps_give(monkeypatch, method, n_robots, handshake):
+    """Every step (every utility, evaluated or not) and the summary of a mission, with one teammate
+    and more, are the same with the compiled steps as with the numpy ones they replace."""
+    from conftest import SIM_HYPER, corner_invalid, make_field
+    from msgutil.sim.mission import MissionSpec, run_mission
+
+    field = make_field(10, 3, extent=(50.0, 50.0), seed=23, invalid=corner_invalid(10))
+    spec = MissionSpec(n_robots=n_robots, budget=6)
+
+    def run():
+        result = run_mission(field, SIM_HYPER, spec, method, (0.1, 0.5, 0.9), 5, handshake, 0.01, evaluate="all")
+        return repr(result.summary), repr(result.steps)
+
+    compiled = run()
+    monkeypatch.setattr(LatticeGP, "_forward", _numpy_forward)
+    monkeypatch.setattr(LatticeGP, "variances", _numpy_variances)
+    assert run() == compiled

@@ -22,7 +22,7 @@ from scipy.linalg import LinAlgError
 from scipy.linalg.lapack import dpotrf, dtrtrs
 from scipy.sparse.linalg import LinearOperator, cg
 
-from msgutil.sim.kernels import forward_blocks, gather_kernel
+from msgutil.sim.kernels import forward_points, gather_kernel, variances
 
 # Relative residual at which the pooled model's conjugate-gradient solve stops.
 POOLED_CG_RTOL = 1e-14
@@ -195,13 +195,9 @@ class LatticeGP:
         known: (d, m) its first d rows if already solved (an ancestor's memo, so d
         is a block boundary); only the blocks after them are substituted.
         """
-        done = 0 if known is None else len(known)
-        out = np.empty((self.n, len(rows)))
-        if done:
-            out[:done] = known
-        rhs = self.lattice.kernel(self.rows[done:], self.cols[done:], rows, cols)  # (n - done, m)
-        forward_blocks(self.blocks, rhs, out, done)
-        return out
+        lat = self.lattice
+        return forward_points(self.blocks, lat._s2_ky, lat.Kx, _index(self.rows), _index(self.cols), _index(rows),
+                              _index(cols), known)
 
     def whitened(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         """(n, m) L^-1 K(X, P) for the lattice points P = (rows, cols), memoised."""
@@ -333,7 +329,7 @@ class LatticeGP:
         prior = self.lattice.hyper.signal_var
         if not self.n:
             return [np.full(len(rows), prior) for rows, _ in point_sets]
-        return [prior - np.einsum("ij,ij->j", v, v) for v in self.whitened_sets(point_sets)]
+        return [variances(v, prior) for v in self.whitened_sets(point_sets)]
 
     def predict(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
         """(m,) posterior mean at lattice points, by a direct kernel product."""

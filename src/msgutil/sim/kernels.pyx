@@ -9,6 +9,9 @@ order, without Python's cost per call:
 - ``forward_blocks``: block forward substitution L^-1 K(X, P), each block one BLAS dgemm
   (the product ``lower @ solved``, as numpy's matmul calls it) and one LAPACK dtrtrs
   (as scipy.linalg.lapack.dtrtrs calls it), both through scipy's Cython interface;
+- ``forward_points``: the gather of K(X, P) and ``forward_blocks`` in one call, continued
+  from an ancestor's rows where they are known;
+- ``variances``: s^2 - sum_i v[i, j]^2 per column, the sum in numpy's einsum order;
 - ``kde_exponents``: -0.5 z z with z = (at - v) / h, elementwise.
 
 Arrays are float64 and C-contiguous unless a docstring says otherwise; index arrays
@@ -118,6 +121,55 @@ def forward_blocks(blocks, rhs, out, Py_ssize_t done):
                         o[start + i, j] = solve[i + j * size]
         if info:
             raise LinAlgError(f"singular matrix: resolution failed at diagonal {info - 1}")
+
+
+def forward_points(blocks, const double[:, ::1] s2_ky, const double[:, ::1] kx,
+                   const Py_ssize_t[::1] rows_x, const Py_ssize_t[::1] cols_x,
+                   const Py_ssize_t[::1] rows, const Py_ssize_t[::1] cols, known):
+    """(n, m) L^-1 K(X, P) for the n points X = (rows_x, cols_x) of a model with block rows
+    ``blocks`` and the m points P = (rows, cols); known: None, or (d, m) its first d rows
+    (d a block boundary), of which only the blocks below are substituted.
+
+    The numpy steps it replaces, in their order: out = np.empty((n, m)); out[:d] = known;
+    the gather of K(X[d:], P) (``gather_kernel``); ``forward_blocks(blocks, rhs, out, d)``.
+    """
+    cdef Py_ssize_t n = rows_x.shape[0], m = rows.shape[0]
+    cdef Py_ssize_t done = 0 if known is None else len(known)
+    if cols_x.shape[0] != n:
+        raise ValueError("forward_points: rows and cols of the model's points differ in length")
+    if done > n:
+        raise ValueError(f"forward_points: {done} known rows for a model of {n} points")
+    out = np.empty((n, m))
+    if done:
+        out[:done] = known
+    rhs = gather_kernel(s2_ky, kx, rows_x[done:], cols_x[done:], rows, cols)
+    forward_blocks(blocks, rhs, out, done)
+    return out
+
+
+def variances(v, double prior):
+    """(m,) prior - sum_i v[i, j]^2 for v (n, m), bit for bit ``prior - np.einsum("ij,ij->j", v, v)``.
+
+    Where each row is contiguous and the rows do not overlap (a C-contiguous array, or a
+    slice of its columns), numpy's einsum runs its elementwise loop along the columns and
+    adds the products row after row into each column's sum, starting from 0, one multiply
+    and one add each (that loop is built without fused multiply-adds); so does this loop.
+    Otherwise (one column, or other strides) numpy reduces along the rows in an order of its
+    own: those cases are left to numpy.
+    """
+    cdef const double[:, :] a = v
+    if a.shape[1] < 2 or a.strides[1] != sizeof(double) or (a.shape[0] > 1 and a.strides[0] < a.shape[1] * sizeof(double)):
+        return prior - np.einsum("ij,ij->j", v, v)
+    cdef Py_ssize_t n = a.shape[0], m = a.shape[1], i, j
+    out = np.zeros(m)
+    cdef double[::1] o = out
+    with nogil:
+        for i in range(n):
+            for j in range(m):
+                o[j] = o[j] + a[i, j] * a[i, j]
+        for j in range(m):
+            o[j] = prior - o[j]
+    return out
 
 
 def kde_exponents(double at, const double[::1] values, double bandwidth):
