@@ -102,6 +102,8 @@ CHANGES = {
     "compute.cells_per_batch": (10, {"simulate"}),
     # sizes the batches of the study's and the frontier's roots only, never the default's
     "compute.job_budget": (50, set()),
+    # published data is read for the study's and the frontier's roots only, never the default's
+    "compute.use_published": (False, set()),
     "statistics.n_resamples": (2500, {"point_statistics"}),
     "statistics.seed": (1, {"point_statistics"}),
     "statistics.margins.rmse_pct": (2.0, {"point_statistics"}),
