@@ -43,3 +43,13 @@ def sim_hyper() -> Hyper:
 def small_lattice() -> Lattice:
     """A 9 x 12 lattice with uneven spacing in x and y (metres)."""
     return Lattice(np.arange(12) * 1.7 + 0.3, np.arange(9) * 2.1 + 0.5, SIM_HYPER)
+
+
+def kde_exponents(at: float, values: np.ndarray, bandwidth: float) -> np.ndarray:
+    """(n,) the KDE's exponents -0.5 z z, z = (at - values) / bandwidth, by numpy's four
+    operations in the order the objective computed them before they were compiled."""
+    z = np.subtract(at, values)
+    z /= bandwidth
+    w = np.multiply(z, -0.5)
+    w *= z
+    return w

@@ -12,6 +12,7 @@ from hypothesis import strategies as st
 from scipy.linalg import LinAlgError, solve_triangular
 from scipy.linalg.lapack import dpotrf, dtrtrs
 
+from conftest import kde_exponents
 from msgutil.sim import kernels
 from msgutil.sim.gp import Hyper, Lattice, LatticeGP
 
@@ -185,17 +186,21 @@ def test_forward_blocks_rejects_blocks_that_do_not_fit():
         kernels.forward_blocks(blocks, rng.normal(size=(5, 2)), np.empty((5, 2)), 0)
 
 
-@given(st.integers(0, 2**32 - 1), st.integers(0, 300), st.floats(1e-3, 10.0))
+@given(st.integers(0, 2**32 - 1), st.integers(0, 300), st.floats(1e-3, 10.0), st.floats(-200.0, -1.0))
 @settings(max_examples=40, deadline=None)
-def test_kde_exponents_equal_numpys_four_operations(seed, n, bandwidth):
+def test_kde_window_exponents_equal_numpys_four_operations(seed, n, bandwidth, below):
+    """The exponents the window keeps (in order, the common value's last) and its classes,
+    against the exponents numpy computed for the whole array."""
     rng = np.random.default_rng(seed)
     values = rng.normal(size=n)
+    values[rng.random(n) < 0.5] = 0.25
     at = float(rng.normal())
-    z = np.subtract(at, values)
-    z /= bandwidth
-    oracle = np.multiply(z, -0.5)
-    oracle *= z
-    np.testing.assert_array_equal(kernels.kde_exponents(at, values, bandwidth), oracle)
+    exps, classes, tiny = kernels.kde_window(at, values, bandwidth, 0.25, below)
+    w, common = kde_exponents(at, values, bandwidth), kde_exponents(at, np.array([0.25]), bandwidth)
+    shared = (values == 0.25) & (common[0] >= below)
+    assert classes.tolist() == np.where(shared, 1, np.where(w >= below, 0, 2)).tolist()
+    assert tiny == int((classes == 2).sum())
+    assert _same_bits(exps, np.r_[w[classes == 0], common])
 
 
 def _gather_numpy(lattice, ra, ca, rb, cb):

@@ -8,7 +8,7 @@ import pytest
 from numpy.testing import assert_allclose, assert_array_equal
 from scipy.stats import norm
 
-from conftest import SIM_HYPER, corner_invalid, make_field
+from conftest import SIM_HYPER, corner_invalid, kde_exponents, make_field
 from msgutil.sim import kernels, objective
 from msgutil.sim.gp import Lattice, LatticeGP, SampleMeanGP
 from msgutil.sim.mission import grid_of
@@ -338,7 +338,7 @@ def test_planning_reads_values_under_the_sample_mean_prior(scene):
 # --- the windowed KDE -----------------------------------------------------------------------------
 
 def _direct(at, values, bandwidth):
-    return np.exp(kernels.kde_exponents(at, values, bandwidth)).sum()
+    return np.exp(kde_exponents(at, values, bandwidth)).sum()
 
 
 @pytest.mark.parametrize("seed", range(6))
@@ -374,7 +374,7 @@ def test_kde_window_classes_and_terms():
     values = np.array([0.0, 1.0, 0.0, 50.0, np.nan, 0.5])
     exps, classes, tiny = kernels.kde_window(0.2, values, 0.1, 0.0, -80.0)
     assert classes.tolist() == [1, 0, 1, 2, 0, 0] and tiny == 1
-    w = kernels.kde_exponents(0.2, values, 0.1)
+    w = kde_exponents(0.2, values, 0.1)
     assert_array_equal(exps, np.r_[w[[1, 4, 5]], w[0]])
     e = np.exp(exps)
     terms = kernels.kde_terms(classes, e, 7.0)

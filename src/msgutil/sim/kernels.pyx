@@ -12,7 +12,8 @@ order, without Python's cost per call:
 - ``forward_points``: the gather of K(X, P) and ``forward_blocks`` in one call, continued
   from an ancestor's rows where they are known;
 - ``variances``: s^2 - sum_i v[i, j]^2 per column, the sum in numpy's einsum order;
-- ``kde_exponents``: -0.5 z z with z = (at - v) / h, elementwise.
+- ``kde_window``, ``kde_terms``, ``kde_tiny_terms``: the windowed KDE of
+  ``msgutil.sim.objective._kernel_sum``, its exponents -0.5 z z with z = (at - v) / h.
 
 Arrays are float64 and C-contiguous unless a docstring says otherwise; index arrays
 are intp. The module is built by ``pip install`` (setup.py); nothing falls back to a
@@ -172,24 +173,11 @@ def variances(v, double prior):
     return out
 
 
-def kde_exponents(double at, const double[::1] values, double bandwidth):
-    """(n,) -0.5 z z with z = (at - values) / bandwidth, for values (n,)."""
-    cdef Py_ssize_t i, n = values.shape[0]
-    cdef double z
-    out = np.empty(n)
-    cdef double[::1] w = out
-    with nogil:
-        for i in range(n):
-            z = (at - values[i]) / bandwidth
-            w[i] = z * -0.5 * z
-    return out
-
-
 def kde_window(double at, const double[::1] values, double bandwidth, double common, double below):
     """The KDE terms of one quantile sorted by what they need: (exponents (k + 1,), classes (n,), tiny).
 
     For each value v_i the exponent w_i = -0.5 z z, z = (at - v_i) / bandwidth, is
-    computed as ``kde_exponents`` does, and its class is 0 if w_i >= below or is NaN (its
+    computed as numpy computed it (at - v, / bandwidth, * -0.5, * z), and its class is 0 if w_i >= below or is NaN (its
     exponential is needed: exponents[j] is the j-th such w_i, in order), 1 if v_i == common
     and w_c >= below (the exponent w_c of ``common`` itself, which every such v_i shares,
     is exponents[k]) and 2 if its exponent is below ``below`` (``tiny`` counts them).
