@@ -1,0 +1,166 @@
+controls:
+- distance_a10
+- distance_a20
+- distance_a30
+- distance_a40
+- distance_a50
+- distance_a60
+- distance_a70
+- distance_a80
+- distance_a90
+- distance_q12.5
+- distance_q15
+- distance_q17.5
+- distance_q2.5
+- distance_q22.5
+- distance_q25
+- distance_q27.5
+- distance_q32.5
+- distance_q35
+- distance_q37.5
+- distance_q42.5
+- distance_q45
+- distance_q47.5
+- distance_q5
+- distance_q52.5
+- distance_q55
+- distance_q57.5
+- distance_q62.5
+- distance_q65
+- distance_q67.5
+- distance_q7.5
+- distance_q72.5
+- distance_q75
+- distance_q77.5
+- distance_q82.5
+- distance_q85
+- distance_q87.5
+- distance_q92.5
+- distance_q97.5
+distance_a10: 0.5
+distance_a20: 0.5
+distance_a30: 0.5
+distance_a40: 0.5
+distance_a50: 0.5
+distance_a60: 0.5
+distance_a70: 0.5
+distance_a80: 0.5
+distance_a90: 0.5
+distance_q12.5: 0.589508
+distance_q15: 0.589508
+distance_q17.5: 0.589508
+distance_q2.5: 0.5
+distance_q22.5: 0.631786
+distance_q25: 0.635041
+distance_q27.5: 0.647559
+distance_q32.5: 0.657585
+distance_q35: 0.658565
+distance_q37.5: 0.660059
+distance_q42.5: 0.704992
+distance_q45: 0.716499
+distance_q47.5: 0.71964
+distance_q5: 0.5
+distance_q52.5: 0.747484
+distance_q55: 0.747484
+distance_q57.5: 0.747484
+distance_q62.5: 0.757892
+distance_q65: 0.778727
+distance_q67.5: 0.779345
+distance_q7.5: 0.543304
+distance_q72.5: 0.786356
+distance_q75: 0.786502
+distance_q77.5: 0.794323
+distance_q82.5: 0.81713
+distance_q85: 0.81713
+distance_q87.5: 0.818268
+distance_q92.5: 0.880222
+distance_q97.5: 0.941269
+percentile: null
+percentile_of:
+  distance_a10: 5.25
+  distance_a20: 4.66667
+  distance_a30: 4.08333
+  distance_a40: 3.5
+  distance_a50: 2.91667
+  distance_a60: 2.33333
+  distance_a70: 1.75
+  distance_a80: 1.16667
+  distance_a90: 0.583333
+  distance_q12.5: 12.5
+  distance_q15: 15.0
+  distance_q17.5: 17.5
+  distance_q2.5: 2.5
+  distance_q22.5: 22.5
+  distance_q25: 25.0
+  distance_q27.5: 27.5
+  distance_q32.5: 32.5
+  distance_q35: 35.0
+  distance_q37.5: 37.5
+  distance_q42.5: 42.5
+  distance_q45: 45.0
+  distance_q47.5: 47.5
+  distance_q5: 5.0
+  distance_q52.5: 52.5
+  distance_q55: 55.0
+  distance_q57.5: 57.5
+  distance_q62.5: 62.5
+  distance_q65: 65.0
+  distance_q67.5: 67.5
+  distance_q7.5: 7.5
+  distance_q72.5: 72.5
+  distance_q75: 75.0
+  distance_q77.5: 77.5
+  distance_q82.5: 82.5
+  distance_q85: 85.0
+  distance_q87.5: 87.5
+  distance_q92.5: 92.5
+  distance_q97.5: 97.5
+  random_p15: 85.0
+  random_p25: 75.0
+  random_p35: 65.0
+  random_p45: 55.0
+  random_p55: 45.0
+  random_p65: 35.0
+  random_p75: 25.0
+  random_p85: 15.0
+  random_p95: 5.0
+raw:
+  distance_a10: 0.5
+  distance_a20: 0.5
+  distance_a30: 0.5
+  distance_a40: 0.5
+  distance_a50: 0.5
+  distance_a60: 0.5
+  distance_a70: 0.5
+  distance_a80: 0.5
+  distance_a90: 0.5
+  distance_q12.5: 0.5895082611663393
+  distance_q15: 0.5895082611663393
+  distance_q17.5: 0.5895082611663393
+  distance_q2.5: 0.5
+  distance_q22.5: 0.631786346570575
+  distance_q25: 0.6350406538401996
+  distance_q27.5: 0.6475586080337105
+  distance_q32.5: 0.6575845185137786
+  distance_q35: 0.6585648358689782
+  distance_q37.5: 0.6600590513838863
+  distance_q42.5: 0.7049923939092732
+  distance_q45: 0.716499348398233
+  distance_q47.5: 0.7196397206120837
+  distance_q5: 0.5
+  distance_q52.5: 0.7474839103416185
+  distance_q55: 0.7474839103416185
+  distance_q57.5: 0.7474839103416185
+  distance_q62.5: 0.7578921724151544
+  distance_q65: 0.7787272812677011
+  distance_q67.5: 0.7793449546042854
+  distance_q7.5: 0.543303867205767
+  distance_q72.5: 0.7863563946431826
+  distance_q75: 0.7865016982623624
+  distance_q77.5: 0.7943228891394877
+  distance_q82.5: 0.8171296717379564
+  distance_q85: 0.8171296717379564
+  distance_q87.5: 0.8182683090401818
+  distance_q92.5: 0.8802219360875223
+  distance_q97.5: 0.9412694807870851
+source: frontier

@@ -1,0 +1,22 @@
+calibrated:
+  distance: 0.5
+  ego_reward: 7.71858706473829e-05
+  reward: 0.00010746347322066992
+controls:
+- distance
+distance: 0.5
+ego_reward: 7.71859e-05
+observed_count:
+  distance: 360
+  ego_reward: 360
+  reward: 303
+per_quantile_set: false
+percentile: 25
+raw:
+  distance: 0.5
+  ego_reward: 7.71858706473829e-05
+  reward: 0.00010746347322066992
+reward: 0.000107463
+runs: always
+source: calibrate
+statistic: expected
