@@ -33,7 +33,7 @@ def test_the_generated_blocks_are_what_the_committed_results_give(at_root):
 
 
 def test_a_mutated_number_fails_the_check(at_root, tmp_path):
-    for doc in ("README.md", "docs/results.md"):
+    for doc in ("README.md", "docs/results.md", "docs/data.md"):
         (tmp_path / doc).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy(ROOT / doc, tmp_path / doc)
     check = ["findings", "--check", "--root", str(tmp_path)]
@@ -170,6 +170,6 @@ def test_the_paired_findings_count_the_committed_paired_verdicts(at_root):
     assert "The same question, paired" not in findings.findings_markdown(claims, *args)  # no paired data
     text = findings.findings_markdown(claims, *args, {"gp_l40": (found, below)})
     n_points = len(at_root["frontier"]["points"])
-    assert f"published (`gp_l40`; the other {n_points - 1} are not yet), of 3 comparisons" in text
-    assert "the paired rule says 1 better, 1 equivalent, 1 undecided; the overlap rule leaves 2 of them open" in text
+    assert f"published (`gp_l40`; {n_points - 1} not yet), the 3 comparisons" in text
+    assert "are 1 better, 1 equivalent, 1 undecided, where the overlap rule leaves 2 open" in text
     assert "At `gp_l40` points decided below Always (fewer messages, lower error): Distance-only" in text

@@ -114,7 +114,7 @@ def plan_seeds(args) -> int:
 
 
 def findings(args) -> int:
-    """Write the generated blocks of README.md and docs/results.md from the committed results
+    """Write the generated blocks of README.md, docs/results.md and docs/data.md from the committed results
     (``msgutil.stages.outputs.findings``), or with --check report whether they are current."""
     from msgutil.reports.findings import block_of, replace_block  # noqa: PLC0415
     from msgutil.stages import outputs  # noqa: PLC0415
@@ -179,7 +179,7 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--out", default="config/second_stage.yaml")
     plan.set_defaults(func=plan_seeds)
 
-    found = sub.add_parser("findings", help="write the numbers of README.md and docs/results.md from the committed results")
+    found = sub.add_parser("findings", help="write the numbers of README.md, docs/results.md and docs/data.md from the committed results")
     found.add_argument("--config", action="append", help=f"config YAML, repeatable (default {DEFAULT_CONFIG})")
     found.add_argument("--root", default=".", help="the directory of README.md and docs/ (default: .)")
     found.add_argument("--check", action="store_true", help="exit 1 if a generated block is not current")

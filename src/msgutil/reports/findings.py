@@ -154,17 +154,17 @@ def _paired(paired_found: dict[str, tuple[pd.DataFrame, pd.DataFrame]], n_points
     verdicts = compared["verdict"].value_counts()
     said = ", ".join(f"{int(verdicts[v])} {v}" for v in paired_report.VERDICTS if v in verdicts)
     before = int(compared["overlap_statement"].isin(paired_report.OVERLAP_OPEN).sum())
-    below = " ".join(paired_report.below_always_sentence(p, b) for p, (_, b) in paired_found.items())
-    points = ", ".join(f"`{p}`" for p in paired_found)
+    below = {p: b for p, (_, b) in paired_found.items() if b["below"].astype(bool).any()}
+    below_text = (" ".join(paired_report.below_always_sentence(p, b) for p, b in below.items()) if below else
+                  "No point of any of their curves is decided below Always (bands simultaneous over each curve).")
     rest = n_points - len(paired_found)
     return (
-        "**The same question, paired.** Every method runs on the same seeds, so the equal-load comparisons "
-        "are also judged on the difference itself (both curves on the same resampled seeds, [the rule]"
-        "(docs/interpretations.md#paired-comparisons-at-equal-load)). At the frontier points whose per-seed "
-        f"data is published ({points}"
-        + (f"; the other {rest} are not yet" if rest else "")
-        + f"), of {len(compared)} comparisons the paired rule says {said}; the overlap rule leaves {before} of "
-        f"them open. {below} ([paired report](results/paired.md))")
+        "**Paired, at equal load.** Every method runs on the same seeds, so the comparisons are also judged on "
+        "the paired difference ([the rule](docs/interpretations.md#paired-comparisons-at-equal-load)). At the "
+        f"points whose per-seed data is published ({', '.join(f'`{p}`' for p in paired_found)}"
+        + (f"; {rest} not yet" if rest else "")
+        + f"), the {len(compared)} comparisons are {said}, where the overlap rule leaves {before} open. "
+        f"{below_text} ([paired report](results/paired.md))")
 
 
 def findings_markdown(claims: pd.DataFrame, table: pd.DataFrame, wilcoxon: dict, reported: dict,

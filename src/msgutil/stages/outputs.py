@@ -340,7 +340,7 @@ def report_page(md_path, out_html, title: str) -> None:
 def findings(config: dict, reported_yaml="paper/reported.yaml") -> dict[str, dict[str, str]]:
     """The generated blocks of the user docs, {document: {block name: Markdown}}, from the
     committed results of ``config``: the README's findings (``msgutil.reports.findings``) and
-    docs/results.md's numbers (``msgutil.reports.results_doc``)."""
+    docs/results.md's numbers (``msgutil.reports.results_doc``) and what docs/data.md says is published."""
     out, study_dir = Path(config["output"]["dir"]), Path(config["study"]["dir"])
     fitted = re.search(r'"length_scale_m": ([0-9.eE+-]+)', (out / "replication.md").read_text())
     if fitted is None:
@@ -365,4 +365,21 @@ def findings(config: dict, reported_yaml="paper/reported.yaml") -> dict[str, dic
     if plan:
         results["second-stage"] = results_doc.second_stage(
             read_yaml(plan), read_yaml(Path(plan).parent / "second_stage.yaml"), study_claims, comparisons)
-    return {"README.md": {"findings": readme}, "docs/results.md": results}
+    return {"README.md": {"findings": readme}, "docs/results.md": results,
+            "docs/data.md": {"published": published_text(study_dir)}}
+
+
+def published_text(study_dir: Path) -> str:
+    """What is published today (docs/data.md): the roots of the manifest, their cells, steps and
+    size on disk."""
+    from msgutil.experiment import published  # noqa: PLC0415
+
+    manifest = published.read_manifest(study_dir / published.MANIFEST)
+    if not manifest:
+        return "No root is published yet.\n"
+    size = sum(Path(published.table_path(root, table)).stat().st_size for root in manifest for table in published.TABLES)
+    points = [root for root in manifest if "/frontier/" not in root and root.startswith(f"{study_dir}/")]
+    return (f"Published today: {len(manifest)} roots, the study points "
+            f"{', '.join(f'`{Path(r).name}`' for r in points)} with their frontier roots; "
+            f"{sum(e['cells']['rows'] for e in manifest.values()):,} cells and "
+            f"{sum(e['steps']['rows'] for e in manifest.values()):,} steps in {size / 1e6:.1f} MB.\n")
