@@ -139,13 +139,13 @@ def _controls(comparisons: dict[str, pd.DataFrame]) -> str:
         c = counts.get(control, pd.Series(dtype=int))
         return ", ".join(f"{n} {s}" for s, n in c.items())
     seeds = {p: int(f["n_seeds"].iloc[0]) for p, f in comparisons.items()}
-    more = [f"`{p}` ({n})" for p, n in seeds.items() if n > min(seeds.values())]
+    more = [f"`{p}` {n}" for p, n in seeds.items() if n > min(seeds.values())]
     return (
-        "**Does a utility beat a cheap rule at the same load?** Two controls not in the paper: distance-only "
-        "(send when teammates are believed near) and random (send with probability p). On the load-accuracy "
-        f"frontier at {len(comparisons)} points, the utilities' comparisons per RMSE reading against "
-        f"distance-only are {said('distance')}; against random {said('random')}. Seeds: "
-        f"{', '.join(more)}, elsewhere {min(seeds.values())}.")
+        "**Does a utility beat a cheap rule at the same load?** Against two controls not in the paper, "
+        "distance-only (send when teammates are believed near) and random (send with probability p), at "
+        f"{len(comparisons)} frontier points (seeds: {', '.join(more)}, elsewhere {min(seeds.values())}), the "
+        f"comparisons per RMSE reading by overlapping CIs are {said('distance')} against distance-only and "
+        f"{said('random')} against random.")
 
 
 def _paired(paired_found: dict[str, tuple[pd.DataFrame, pd.DataFrame]], n_points: int) -> str:
@@ -156,14 +156,13 @@ def _paired(paired_found: dict[str, tuple[pd.DataFrame, pd.DataFrame]], n_points
     before = int(compared["overlap_statement"].isin(paired_report.OVERLAP_OPEN).sum())
     below = {p: b for p, (_, b) in paired_found.items() if b["below"].astype(bool).any()}
     below_text = (" ".join(paired_report.below_always_sentence(p, b) for p, b in below.items()) if below else
-                  "No point of any of their curves is decided below Always (bands simultaneous over each curve).")
+                  "No curve point is decided below Always.")
     rest = n_points - len(paired_found)
     return (
-        "**Paired, at equal load.** Every method runs on the same seeds, so the comparisons are also judged on "
-        "the paired difference ([the rule](docs/interpretations.md#paired-comparisons-at-equal-load)). At the "
-        f"points whose per-seed data is published ({', '.join(f'`{p}`' for p in paired_found)}"
-        + (f"; {rest} not yet" if rest else "")
-        + f"), the {len(compared)} comparisons are {said}, where the overlap rule leaves {before} open. "
+        " Judged on the paired difference instead (every method runs on the same seeds; "
+        "[the rule](docs/interpretations.md#paired-comparisons-at-equal-load)), at the points whose per-seed "
+        f"data is published ({', '.join(f'`{p}`' for p in paired_found)}" + (f"; {rest} not yet" if rest else "")
+        + f") the {len(compared)} comparisons are {said}, where the overlap rule leaves {before} open. "
         f"{below_text} ([paired report](results/paired.md))")
 
 
@@ -174,9 +173,8 @@ def findings_markdown(claims: pd.DataFrame, table: pd.DataFrame, wilcoxon: dict,
     the paper's numbers, {frontier point: comparisons}, the default fitted GP length scale and
     {frontier point: (frontier_paired, frontier_below_always frames)} where they are committed."""
     parts = [_verdicts(claims), _table_one(table, reported), _action(claims), _never(claims, length_scale_m),
-             _handshake(claims, wilcoxon), _controls(comparisons)]
-    if paired_found:
-        parts.append(_paired(paired_found, len(comparisons)))
+             _handshake(claims, wilcoxon),
+             _controls(comparisons) + (_paired(paired_found, len(comparisons)) if paired_found else "")]
     return "\n\n".join(parts) + "\n"
 
 
