@@ -63,14 +63,13 @@ def _verdicts(claims: pd.DataFrame) -> str:
     paper = paper_metric(claims)
     undecided = _count(paper, "verdict", "inconclusive")
     return (
-        f"Each claim is judged at {claims['point'].nunique()} study points from its 95% confidence interval "
-        "(CI) over seeds: *reproduced* (the CI holds the paper's value), *direction holds*, *negligible* "
-        f"(the CI lies within ±δ, a margin of {margin['action_rmse']:g} pp, percentage points, of RMSE change "
-        f"and {margin['action_load']:g} pp of load), *contradicted* or *inconclusive*. An RMSE change is "
-        "read as Table I reads it (the median of the seeds' paired changes against Always) and as the "
-        f"change of the mean RMSE (*the mean reading*). Of the {len(paper)} verdicts under these readings, "
-        f"{undecided} ({100 * undecided / len(paper):.1f}%) are inconclusive, each with the seeds that would "
-        "decide it.")
+        f"Each claim is judged at {claims['point'].nunique()} study points by its 95% confidence interval "
+        "(CI) over seeds: *reproduced* (it holds the paper's value), *direction holds*, *negligible* "
+        f"(within ±δ: {margin['action_rmse']:g} percentage points, pp, of RMSE change, "
+        f"{margin['action_load']:g} pp of load), *contradicted* or *inconclusive*. RMSE changes are read as "
+        "Table I does (the median of the seeds' paired changes against Always) and as the change of the "
+        f"mean RMSE (*the mean reading*). Of the {len(paper)} verdicts under these readings, {undecided} "
+        f"({100 * undecided / len(paper):.1f}%) are inconclusive, each with the seeds that would decide it.")
 
 
 def _table_one(table: pd.DataFrame, reported: dict) -> str:
@@ -114,11 +113,11 @@ def _never(claims: pd.DataFrame, length_scale_m: float) -> str:
     return (
         f"**Reward cuts the load most: contradicted** at {_count(reward, 'verdict', 'contradicted')} points. "
         f"**Never has the largest error increase: supported** at {_count(largest, 'bearing', 'supports')} "
-        f"(inconclusive at {_count(largest, 'verdict', 'inconclusive')}) and at "
-        f"{_count(largest_mean, 'bearing', 'supports')} under the mean reading. The GP's length scale ℓ "
-        f"sets its size: {ci('default')} (median) at the default's fitted ℓ = {length_scale_m:.2f} m, "
-        f"{ci('gp_l40')} with ℓ held at 40 m ({at.loc[('gp_l40', 'never_rmse'), 'n_seeds']:.0f} seeds), "
-        "where the paper's value is reproduced.")
+        f"(inconclusive at {_count(largest, 'verdict', 'inconclusive')}; "
+        f"{_count(largest_mean, 'bearing', 'supports')} under the mean reading). Its size follows the GP's "
+        f"length scale ℓ: {ci('default')} at the default's fitted ℓ = {length_scale_m:.2f} m, {ci('gp_l40')} "
+        f"with ℓ held at 40 m ({at.loc[('gp_l40', 'never_rmse'), 'n_seeds']:.0f} seeds; the paper's value "
+        "reproduced).")
 
 
 def _handshake(claims: pd.DataFrame, wilcoxon: dict) -> str:
