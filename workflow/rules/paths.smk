@@ -8,7 +8,7 @@ from msgutil.config import ConfigError, output_path, raster_path
 from msgutil.experiment.published import (
     MANIFEST,
     PublishedDataError,
-    TABLES,
+    TABLES as PUBLISHED_TABLES,
     config_hash,
     published_seeds,
     table_path,
@@ -118,7 +118,7 @@ def published_tables(wildcards):
     """A root's published cells and steps tables, [] if it has none."""
     if wildcards.root not in PUBLISHED:
         return []
-    return [table_path(wildcards.root, table) for table in TABLES]
+    return [table_path(wildcards.root, table) for table in PUBLISHED_TABLES]
 
 
 def cell_paths(root, suffix):
