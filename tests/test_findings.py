@@ -167,9 +167,9 @@ def test_the_paired_findings_count_the_committed_paired_verdicts(at_root):
                           "band_high": [-1.0], "below": [True]})
     found = found_rows([(controls.UNDECIDED, paired.BETTER, 2.0), (controls.MIXED, paired.UNDECIDED, 1.0),
                         (controls.EQUIVALENT, paired.EQUIVALENT, 1.0)])
-    assert "Judged on the paired difference" not in findings.findings_markdown(claims, *args)  # no paired data
+    assert "Paired on the same seeds" not in findings.findings_markdown(claims, *args)  # no paired data
     text = findings.findings_markdown(claims, *args, {"gp_l40": (found, below)})
     n_points = len(at_root["frontier"]["points"])
-    assert f"published (`gp_l40`; {n_points - 1} not yet) the 3 comparisons" in text
-    assert "are 1 better, 1 equivalent, 1 undecided, where the overlap rule leaves 2 open" in text
+    assert f"published per-seed data (`gp_l40`; {n_points - 1} not yet) the 3 comparisons" in text
+    assert "are 1 better, 1 equivalent, 1 undecided (the overlap rule leaves 2 open)" in text
     assert "At `gp_l40` points decided below Always (fewer messages, lower error): Distance-only" in text

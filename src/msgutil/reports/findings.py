@@ -140,11 +140,10 @@ def _controls(comparisons: dict[str, pd.DataFrame]) -> str:
     seeds = {p: int(f["n_seeds"].iloc[0]) for p, f in comparisons.items()}
     more = [f"`{p}` {n}" for p, n in seeds.items() if n > min(seeds.values())]
     return (
-        "**Does a utility beat a cheap rule at the same load?** Against two controls not in the paper, "
-        "distance-only (send when teammates are believed near) and random (send with probability p), at "
-        f"{len(comparisons)} frontier points (seeds: {', '.join(more)}, elsewhere {min(seeds.values())}), the "
-        f"comparisons per RMSE reading by overlapping CIs are {said('distance')} against distance-only and "
-        f"{said('random')} against random.")
+        "**Does a utility beat a cheap rule at the same load?** Against distance-only (send when teammates "
+        f"are believed near) and random sending, at {len(comparisons)} frontier points (seeds: "
+        f"{', '.join(more)}, elsewhere {min(seeds.values())}), overlapping CIs give {said('distance')} against "
+        f"distance-only and {said('random')} against random.")
 
 
 def _paired(paired_found: dict[str, tuple[pd.DataFrame, pd.DataFrame]], n_points: int) -> str:
@@ -158,10 +157,10 @@ def _paired(paired_found: dict[str, tuple[pd.DataFrame, pd.DataFrame]], n_points
                   "No curve point is decided below Always.")
     rest = n_points - len(paired_found)
     return (
-        " Judged on the paired difference instead (every method runs on the same seeds; "
-        "[the rule](docs/interpretations.md#paired-comparisons-at-equal-load)), at the points whose per-seed "
-        f"data is published ({', '.join(f'`{p}`' for p in paired_found)}" + (f"; {rest} not yet" if rest else "")
-        + f") the {len(compared)} comparisons are {said}, where the overlap rule leaves {before} open. "
+        " Paired on the same seeds ([the rule](docs/interpretations.md#paired-comparisons-at-equal-load)), at "
+        f"the points with published per-seed data ({', '.join(f'`{p}`' for p in paired_found)}"
+        + (f"; {rest} not yet" if rest else "")
+        + f") the {len(compared)} comparisons are {said} (the overlap rule leaves {before} open). "
         f"{below_text} ([paired report](results/paired.md))")
 
 
