@@ -410,9 +410,11 @@ def test_a_published_point_regenerates_without_simulating_and_adding_a_seed_simu
 
 
 @pytest.mark.slow
-def test_published_data_from_another_configuration_fails_before_any_job(published_tiny_study):
+def test_published_data_from_another_configuration_is_simulated_and_refused_by_the_reanalysis(published_tiny_study):
     cwd, _ = published_tiny_study
     (cwd / "budget.yaml").write_text(yaml.safe_dump({"mission": {"budget": 6}}))
-    result = snakemake(cwd, "-n", "study", "--cores", "2", *STUDY, "budget.yaml", check=False)
-    assert result.returncode != 0
-    assert f"{STUDY_OUT}/default/published/cells.parquet: made with another configuration" in result.stderr + result.stdout
+    said = f"{STUDY_OUT}/default/published/cells.parquet: made with another configuration"
+    result = snakemake(cwd, "-n", "reanalysis", "--cores", "2", *STUDY, "budget.yaml", check=False)
+    assert result.returncode != 0 and said in result.stderr + result.stdout  # before any job
+    result = snakemake(cwd, "-n", "study", "--cores", "2", *STUDY, "budget.yaml")
+    assert said in result.stderr and simulate_jobs(planned_jobs(result)) > 0  # simulated, with a warning

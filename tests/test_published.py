@@ -103,7 +103,7 @@ def test_publish_records_its_copies_and_the_check_accepts_them(a_published_root)
     assert entry["steps"]["rows"] == 2 * len(cells(CONFIG))
     assert (pd.read_parquet(published.table_path(root, "cells")).equals(pd.read_parquet(f"{root}/collected/cells.parquet")))
     assert published.published_seeds(manifest, {root: (CONFIG, None), "results/study/y": (CONFIG, None)}) == \
-        {root: [0, 1, 2]}
+        ({root: [0, 1, 2]}, {})
 
 
 def test_a_missing_published_table_fails_naming_it(a_published_root):
@@ -123,12 +123,13 @@ def test_a_truncated_or_edited_table_fails_naming_it(a_published_root, damage):
         published.published_seeds(manifest, {root: (CONFIG, None)})
 
 
-def test_data_from_another_configuration_fails_naming_the_file_and_both_hashes(a_published_root):
+def test_data_from_another_configuration_is_set_aside_naming_the_file_and_both_hashes(a_published_root):
     manifest, root, entry = a_published_root
     other = CONFIG | {"experiment": CONFIG["experiment"] | {"methods": ["always", "never"]}}
-    with pytest.raises(published.PublishedDataError) as err:
-        published.published_seeds(manifest, {root: (other, None)})
-    message = str(err.value)
+    Path(published.table_path(root, "steps")).unlink()  # its files are not read: no error for them
+    seeds, stale = published.published_seeds(manifest, {root: (other, None)})
+    assert seeds == {} and list(stale) == [root]
+    message = stale[root]
     assert message.startswith("results/study/x/published/cells.parquet: made with another configuration")
     assert entry["config_sha256"] in message and published.config_hash(other) in message
     assert "compute.use_published: false" in message

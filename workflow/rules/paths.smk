@@ -3,6 +3,7 @@
 # config.smk.
 # Stages: none (paths, read by the rule files).
 import os
+import sys
 
 from msgutil.config import ConfigError, output_path, raster_path
 from msgutil.experiment.published import (
@@ -91,12 +92,13 @@ def root_config_hash(root):
 
 
 def published():
-    """{root: its published seeds} (msgutil.experiment.published) of the output roots but the
-    default replication's, {} with compute.use_published false. A listed file that is
-    missing, truncated or edited, or from another configuration, fails here, before any job.
-    """
+    """({root: its published seeds}, {root: why its data is for another configuration})
+    (msgutil.experiment.published) of the output roots but the default replication's; both
+    {} with compute.use_published false. A listed file that is missing, truncated or edited
+    fails here, before any job; a root made with another configuration is simulated (a
+    warning names it) and the target reanalysis refuses it."""
     if not config["compute"]["use_published"]:
-        return {}
+        return {}, {}
     roots = {
         root: (ROOTS[root], method_sources(root)) for root in ROOTS if root != RESULTS
     }
@@ -106,7 +108,14 @@ def published():
         raise WorkflowError(f"published data: {err}")
 
 
-PUBLISHED = published()
+PUBLISHED, STALE_PUBLISHED = published()
+if STALE_PUBLISHED:
+    print(
+        f"published data of {len(STALE_PUBLISHED)} roots was made with another configuration, "
+        f"so their cells are simulated (target reanalysis refuses them), for example "
+        f"{next(iter(STALE_PUBLISHED.values()))}",
+        file=sys.stderr,
+    )
 # each root's configuration with the seeds it simulates: all but its published ones
 SIMULATED = {
     root: unpublished(cfg, PUBLISHED[root]) if root in PUBLISHED else cfg
@@ -292,6 +301,14 @@ PUBLISHED_FRONTIERS = [
 PAIRED_OUTPUTS = (
     [PAIRED_REPORT, f"{_STUDY_TOP}/pages/paired.html"] if PUBLISHED_FRONTIERS else []
 )
+
+
+def reanalysis_inputs(wildcards):
+    """reanalysis_outputs, or a WorkflowError naming the first root whose published data was
+    made with another configuration."""
+    if STALE_PUBLISHED:
+        raise WorkflowError(f"published data: {next(iter(STALE_PUBLISHED.values()))}")
+    return reanalysis_outputs()
 
 
 def reanalysis_outputs():

@@ -71,23 +71,33 @@ def read_manifest(path) -> dict:
     return manifest
 
 
-def published_seeds(manifest_path, roots: dict) -> dict:
-    """{root: its published seeds} for the roots of ``roots`` ({root: (config, sources)}) that the
-    manifest lists, each checked by ``check``."""
+def published_seeds(manifest_path, roots: dict) -> tuple[dict, dict]:
+    """({root: its published seeds}, {root: why its data is not for this configuration}) for the
+    roots of ``roots`` ({root: (config, sources)}) that the manifest lists. A root made with
+    another configuration (``configuration_mismatch``) is left out of the first and its files
+    are not read; the others' files are checked by ``check``."""
     manifest = read_manifest(manifest_path)
-    return {root: check(manifest_path, manifest[root], root, config, sources)
-            for root, (config, sources) in roots.items() if root in manifest}
+    listed = {root: spec for root, spec in roots.items() if root in manifest}
+    stale = {root: message for root, (config, sources) in listed.items()
+             if (message := configuration_mismatch(manifest_path, manifest[root], root, config, sources))}
+    seeds = {root: check(manifest_path, manifest[root], root) for root in listed if root not in stale}
+    return seeds, stale
 
 
-def check(manifest_path, entry: dict, root: str, config: dict, sources: dict | None = None) -> list[int]:
-    """The seeds published for ``root`` (sorted), after checking its manifest ``entry`` against
-    its files and ``config``. Raises PublishedDataError naming the file: missing, another
-    content (SHA-256: truncated or edited), or made with another configuration."""
-    if entry.get("config_sha256") != config_hash(config, sources):
-        raise PublishedDataError(
-            f"{table_path(root, 'cells')}: made with another configuration of {root} (its cells' sections hash "
+def configuration_mismatch(manifest_path, entry: dict, root: str, config: dict, sources: dict | None = None) -> str:
+    """Why ``root``'s published data was made with another configuration than ``config``, naming
+    the file and both hashes; "" when it was made with this one."""
+    if entry.get("config_sha256") == config_hash(config, sources):
+        return ""
+    return (f"{table_path(root, 'cells')}: made with another configuration of {root} (its cells' sections hash "
             f"to {entry.get('config_sha256')}, this configuration's to {config_hash(config, sources)}); "
             f"remove {root} from {manifest_path} to simulate it, or set compute.use_published: false")
+
+
+def check(manifest_path, entry: dict, root: str) -> list[int]:
+    """The seeds published for ``root`` (sorted), after checking its manifest ``entry`` against
+    its files. Raises PublishedDataError naming the file: missing, or another content (SHA-256:
+    truncated or edited)."""
     for table in TABLES:
         path, recorded = table_path(root, table), entry[table]
         if not Path(path).exists():
