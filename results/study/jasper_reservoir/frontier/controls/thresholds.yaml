@@ -1,0 +1,166 @@
+controls:
+- distance_a10
+- distance_a20
+- distance_a30
+- distance_a40
+- distance_a50
+- distance_a60
+- distance_a70
+- distance_a80
+- distance_a90
+- distance_q12.5
+- distance_q15
+- distance_q17.5
+- distance_q2.5
+- distance_q22.5
+- distance_q25
+- distance_q27.5
+- distance_q32.5
+- distance_q35
+- distance_q37.5
+- distance_q42.5
+- distance_q45
+- distance_q47.5
+- distance_q5
+- distance_q52.5
+- distance_q55
+- distance_q57.5
+- distance_q62.5
+- distance_q65
+- distance_q67.5
+- distance_q7.5
+- distance_q72.5
+- distance_q75
+- distance_q77.5
+- distance_q82.5
+- distance_q85
+- distance_q87.5
+- distance_q92.5
+- distance_q97.5
+distance_a10: 0.552123
+distance_a20: 0.552123
+distance_a30: 0.552123
+distance_a40: 0.552123
+distance_a50: 0.552123
+distance_a60: 0.552123
+distance_a70: 0.552123
+distance_a80: 0.552123
+distance_a90: 0.552123
+distance_q12.5: 0.621556
+distance_q15: 0.621556
+distance_q17.5: 0.621556
+distance_q2.5: 0.552123
+distance_q22.5: 0.629695
+distance_q25: 0.639099
+distance_q27.5: 0.647121
+distance_q32.5: 0.650878
+distance_q35: 0.653607
+distance_q37.5: 0.655126
+distance_q42.5: 0.655156
+distance_q45: 0.655791
+distance_q47.5: 0.658285
+distance_q5: 0.552123
+distance_q52.5: 0.659364
+distance_q55: 0.660557
+distance_q57.5: 0.660557
+distance_q62.5: 0.662774
+distance_q65: 0.662774
+distance_q67.5: 0.66285
+distance_q7.5: 0.621556
+distance_q72.5: 0.703374
+distance_q75: 0.716513
+distance_q77.5: 0.737331
+distance_q82.5: 0.820708
+distance_q85: 0.866094
+distance_q87.5: 0.880029
+distance_q92.5: 0.911273
+distance_q97.5: 0.959187
+percentile: null
+percentile_of:
+  distance_a10: 1.5
+  distance_a20: 1.33333
+  distance_a30: 1.16667
+  distance_a40: 1.0
+  distance_a50: 0.833333
+  distance_a60: 0.666667
+  distance_a70: 0.5
+  distance_a80: 0.333333
+  distance_a90: 0.166667
+  distance_q12.5: 12.5
+  distance_q15: 15.0
+  distance_q17.5: 17.5
+  distance_q2.5: 2.5
+  distance_q22.5: 22.5
+  distance_q25: 25.0
+  distance_q27.5: 27.5
+  distance_q32.5: 32.5
+  distance_q35: 35.0
+  distance_q37.5: 37.5
+  distance_q42.5: 42.5
+  distance_q45: 45.0
+  distance_q47.5: 47.5
+  distance_q5: 5.0
+  distance_q52.5: 52.5
+  distance_q55: 55.0
+  distance_q57.5: 57.5
+  distance_q62.5: 62.5
+  distance_q65: 65.0
+  distance_q67.5: 67.5
+  distance_q7.5: 7.5
+  distance_q72.5: 72.5
+  distance_q75: 75.0
+  distance_q77.5: 77.5
+  distance_q82.5: 82.5
+  distance_q85: 85.0
+  distance_q87.5: 87.5
+  distance_q92.5: 92.5
+  distance_q97.5: 97.5
+  random_p15: 85.0
+  random_p25: 75.0
+  random_p35: 65.0
+  random_p45: 55.0
+  random_p55: 45.0
+  random_p65: 35.0
+  random_p75: 25.0
+  random_p85: 15.0
+  random_p95: 5.0
+raw:
+  distance_a10: 0.5521227049997566
+  distance_a20: 0.5521227049997566
+  distance_a30: 0.5521227049997566
+  distance_a40: 0.5521227049997566
+  distance_a50: 0.5521227049997566
+  distance_a60: 0.5521227049997566
+  distance_a70: 0.5521227049997566
+  distance_a80: 0.5521227049997566
+  distance_a90: 0.5521227049997566
+  distance_q12.5: 0.621556120244026
+  distance_q15: 0.6215561202440261
+  distance_q17.5: 0.6215561202440262
+  distance_q2.5: 0.5521227049997567
+  distance_q22.5: 0.6296948002657264
+  distance_q25: 0.6390985422140513
+  distance_q27.5: 0.6471209899324647
+  distance_q32.5: 0.6508776251945934
+  distance_q35: 0.6536067398692411
+  distance_q37.5: 0.6551258164958731
+  distance_q42.5: 0.6551555485000429
+  distance_q45: 0.6557907747290803
+  distance_q47.5: 0.6582847575463653
+  distance_q5: 0.5521227049997567
+  distance_q52.5: 0.6593642760876537
+  distance_q55: 0.6605574281596042
+  distance_q57.5: 0.6605574281596042
+  distance_q62.5: 0.6627743776787782
+  distance_q65: 0.6627743776787782
+  distance_q67.5: 0.6628498851013371
+  distance_q7.5: 0.621556120244026
+  distance_q72.5: 0.7033738776359261
+  distance_q75: 0.7165132735870079
+  distance_q77.5: 0.7373314911595407
+  distance_q82.5: 0.8207075256529889
+  distance_q85: 0.8660937576194853
+  distance_q87.5: 0.8800288473408554
+  distance_q92.5: 0.9112732644154208
+  distance_q97.5: 0.959186885870232
+source: frontier
