@@ -147,7 +147,7 @@ def test_rerun_has_nothing_to_do(small_runs):
 @pytest.mark.slow
 def test_forcerun_table_reruns_only_the_table_stage(small_runs):
     counts = planned_jobs(snakemake(small_runs["2"], "-n", "--cores", "2", *SMALL, "--forcerun", "table"))
-    assert set(counts) <= {"table", "replication_report", "all"}
+    assert set(counts) <= {"table", "replication_report", "report_page", "all"}  # pages render the table, report
     assert counts["table"] == 1
 
 
