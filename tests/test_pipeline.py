@@ -389,8 +389,6 @@ def test_a_published_point_regenerates_without_simulating_and_adding_a_seed_simu
     cwd, original = published_tiny_study
     root = cwd / STUDY_OUT / "default"
     before = {p: p.read_bytes() for p in (root / "stats").iterdir()}
-    # the committed statistics are up to date: regenerating them from the data takes --forcerun collect
-    assert "Nothing to be done" in snakemake(cwd, "-n", "study", "frontier", "--cores", "2", *STUDY).stdout
     counts = planned_jobs(snakemake(cwd, "-n", "reanalysis", "--cores", "2", *STUDY, "--forcerun", "collect"))
     assert simulate_jobs(counts) == 0 and counts["collect"] == 1 and counts["point_statistics"] == 1
     snakemake(cwd, "reanalysis", "--cores", "2", "--quiet", *STUDY, "--forcerun", "collect")

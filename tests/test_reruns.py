@@ -29,8 +29,9 @@ DOWNSTREAM = {
         "figures",
         "replication_report",
     },
-    "table": {"replication_report"},
+    "table": {"replication_report", "report_page"},
     "point_statistics": {"replication_report"},
+    "replication_report": {"report_page"},
     "stats": {"figures", "replication_report"},
     "rulegraph_dot": {"figures"},
 }

@@ -36,9 +36,10 @@ class PublishedDataError(ValueError):
 
 def config_hash(config: dict, sources: dict | None = None) -> str:
     """SHA-256 of the sections of a root's ``config`` its cells depend on (``CELL_SECTIONS``),
-    without ``experiment.seeds``, with ``sources`` {user's method: source hash} if any."""
+    without ``experiment.seeds`` and ``experiment.example_paths`` (which cells are simulated,
+    which are drawn), with ``sources`` {user's method: source hash} if any."""
     keyed = subset(config, [s for s in CELL_SECTIONS if s in config])
-    keyed["experiment"] = {k: v for k, v in keyed.get("experiment", {}).items() if k != "seeds"}
+    keyed["experiment"] = {k: v for k, v in keyed.get("experiment", {}).items() if k not in ("seeds", "example_paths")}
     if sources:
         keyed["experiment"]["custom_method_sources"] = dict(sorted(sources.items()))
     text = json.dumps(keyed, sort_keys=True, separators=(",", ":"), default=str)
