@@ -396,7 +396,9 @@ def test_a_published_point_regenerates_without_simulating_and_adding_a_seed_simu
     assert {p: p.read_bytes() for p in (root / "stats").iterdir()} == before
     assert not (root / "cells").exists()
     # one more seed at the published point: only that seed's cells are simulated
-    (cwd / "plan.yaml").write_text(yaml.safe_dump({"first_stage_seeds": 2, "points": {"default": 3}}))
+    plan = {"rule": "one more seed", "cap": 3, "first_stage_seeds": 2, "points": {"default": 3}, "frontier": {},
+            "estimands": []}  # the keys of msgutil plan-seeds' plans
+    (cwd / "plan.yaml").write_text(yaml.safe_dump(plan))
     (cwd / "stage.yaml").write_text(yaml.safe_dump({"study": {"second_stage": {"plan": "plan.yaml"}}}))
     snakemake(cwd, "study", "frontier", "--cores", "2", "--quiet", *STUDY, "stage.yaml")
     simulated = {int(p.stem.split(".")[0].removeprefix("seed")) for p in (root / "cells").rglob("*.json")}
