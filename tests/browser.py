@@ -39,20 +39,27 @@ def chromium() -> str:
     return path
 
 
+def _render(report: Path, out: Path, script: str | None) -> tuple[str, Path]:
+    """(the DOM Chromium renders for ``report`` with ``script`` injected before its
+    ``</body>`` (none: the report as it is), the path of its screenshot ``out``.png)."""
+    page = report
+    if script is not None:
+        text = report.read_text()
+        end = text.rindex("</body>")
+        page = out.with_suffix(".html")
+        page.write_text(text[:end] + script + text[end:])
+    shot = out.with_suffix(".png")
+    run = {"check": True, "capture_output": True, "text": True, "timeout": 180}
+    subprocess.run([chromium(), *FLAGS, f"--screenshot={shot}", page.as_uri()], **run)
+    return subprocess.run([chromium(), *FLAGS, "--dump-dom", page.as_uri()], **run).stdout, shot
+
+
 def view(report: Path, out: Path, category: str | None = None, file: str | None = None) -> tuple[str, np.ndarray]:
     """The text Chromium renders for ``report``, after opening ``category`` and the details of
     ``file`` in it, and a screenshot of the page, (rows, columns, channels) in [0, 1]
     (written to ``out``.png)."""
-    browser, page = chromium(), report
-    if category is not None:
-        text = report.read_text()
-        end = text.rindex("</body>")
-        page = out.with_suffix(".html")
-        page.write_text(text[:end] + CLICKS.format(category=json.dumps(category), file=json.dumps(file)) + text[end:])
-    shot = out.with_suffix(".png")
-    run = {"check": True, "capture_output": True, "text": True, "timeout": 180}
-    subprocess.run([browser, *FLAGS, f"--screenshot={shot}", page.as_uri()], **run)
-    dom = subprocess.run([browser, *FLAGS, "--dump-dom", page.as_uri()], **run).stdout
+    script = None if category is None else CLICKS.format(category=json.dumps(category), file=json.dumps(file))
+    dom, shot = _render(report, out, script)
     dom = re.sub(r"<(script|style)\b.*?</\1>", " ", dom, flags=re.S)
     shown = " ".join(html.unescape(re.sub(r"<[^>]+>", " ", dom)).split())
     return shown, image.imread(shot)
@@ -74,14 +81,7 @@ def opened(report: Path, out: Path, category: str, file: str) -> tuple[str, bool
     """The HTML of the page the report shows for result ``file`` of ``category`` (decoded from
     its iframe; '' when none is shown), whether its button is a download link instead, and a
     screenshot (``out``.png)."""
-    text = report.read_text()
-    end = text.rindex("</body>")
-    page = out.with_suffix(".html")
-    page.write_text(text[:end] + OPEN.format(category=json.dumps(category), file=json.dumps(file)) + text[end:])
-    shot = out.with_suffix(".png")
-    run = {"check": True, "capture_output": True, "text": True, "timeout": 180}
-    subprocess.run([chromium(), *FLAGS, f"--screenshot={shot}", page.as_uri()], **run)
-    dom = subprocess.run([chromium(), *FLAGS, "--dump-dom", page.as_uri()], **run).stdout
+    dom, shot = _render(report, out, OPEN.format(category=json.dumps(category), file=json.dumps(file)))
     frame = re.search(r'<iframe src="data:text/html;[^"]*base64,([^"]+)"', dom)
     shown = base64.b64decode(html.unescape(frame.group(1))).decode() if frame else ""
     return shown, 'data-eye-download="yes"' in dom, image.imread(shot)
