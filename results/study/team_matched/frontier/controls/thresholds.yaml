@@ -1,0 +1,166 @@
+controls:
+- distance_a10
+- distance_a20
+- distance_a30
+- distance_a40
+- distance_a50
+- distance_a60
+- distance_a70
+- distance_a80
+- distance_a90
+- distance_q12.5
+- distance_q15
+- distance_q17.5
+- distance_q2.5
+- distance_q22.5
+- distance_q25
+- distance_q27.5
+- distance_q32.5
+- distance_q35
+- distance_q37.5
+- distance_q42.5
+- distance_q45
+- distance_q47.5
+- distance_q5
+- distance_q52.5
+- distance_q55
+- distance_q57.5
+- distance_q62.5
+- distance_q65
+- distance_q67.5
+- distance_q7.5
+- distance_q72.5
+- distance_q75
+- distance_q77.5
+- distance_q82.5
+- distance_q85
+- distance_q87.5
+- distance_q92.5
+- distance_q97.5
+distance_a10: 0.5
+distance_a20: 0.5
+distance_a30: 0.5
+distance_a40: 0.5
+distance_a50: 0.5
+distance_a60: 0.5
+distance_a70: 0.5
+distance_a80: 0.5
+distance_a90: 0.5
+distance_q12.5: 0.5
+distance_q15: 0.5
+distance_q17.5: 0.5
+distance_q2.5: 0.5
+distance_q22.5: 0.5
+distance_q25: 0.5
+distance_q27.5: 0.5
+distance_q32.5: 0.5
+distance_q35: 0.5
+distance_q37.5: 0.5
+distance_q42.5: 0.544558
+distance_q45: 0.54621
+distance_q47.5: 0.554849
+distance_q5: 0.5
+distance_q52.5: 0.562666
+distance_q55: 0.568941
+distance_q57.5: 0.568941
+distance_q62.5: 0.574013
+distance_q65: 0.593154
+distance_q67.5: 0.611019
+distance_q7.5: 0.5
+distance_q72.5: 0.628373
+distance_q75: 0.629483
+distance_q77.5: 0.645734
+distance_q82.5: 0.732981
+distance_q85: 0.763138
+distance_q87.5: 0.794249
+distance_q92.5: 0.849333
+distance_q97.5: 0.934573
+percentile: null
+percentile_of:
+  distance_a10: 34.5
+  distance_a20: 30.6667
+  distance_a30: 26.8333
+  distance_a40: 23.0
+  distance_a50: 19.1667
+  distance_a60: 15.3333
+  distance_a70: 11.5
+  distance_a80: 7.66667
+  distance_a90: 3.83333
+  distance_q12.5: 12.5
+  distance_q15: 15.0
+  distance_q17.5: 17.5
+  distance_q2.5: 2.5
+  distance_q22.5: 22.5
+  distance_q25: 25.0
+  distance_q27.5: 27.5
+  distance_q32.5: 32.5
+  distance_q35: 35.0
+  distance_q37.5: 37.5
+  distance_q42.5: 42.5
+  distance_q45: 45.0
+  distance_q47.5: 47.5
+  distance_q5: 5.0
+  distance_q52.5: 52.5
+  distance_q55: 55.0
+  distance_q57.5: 57.5
+  distance_q62.5: 62.5
+  distance_q65: 65.0
+  distance_q67.5: 67.5
+  distance_q7.5: 7.5
+  distance_q72.5: 72.5
+  distance_q75: 75.0
+  distance_q77.5: 77.5
+  distance_q82.5: 82.5
+  distance_q85: 85.0
+  distance_q87.5: 87.5
+  distance_q92.5: 92.5
+  distance_q97.5: 97.5
+  random_p15: 85.0
+  random_p25: 75.0
+  random_p35: 65.0
+  random_p45: 55.0
+  random_p55: 45.0
+  random_p65: 35.0
+  random_p75: 25.0
+  random_p85: 15.0
+  random_p95: 5.0
+raw:
+  distance_a10: 0.5
+  distance_a20: 0.5
+  distance_a30: 0.5
+  distance_a40: 0.5
+  distance_a50: 0.5
+  distance_a60: 0.5
+  distance_a70: 0.5
+  distance_a80: 0.5
+  distance_a90: 0.5
+  distance_q12.5: 0.5
+  distance_q15: 0.5
+  distance_q17.5: 0.5
+  distance_q2.5: 0.5
+  distance_q22.5: 0.5
+  distance_q25: 0.5
+  distance_q27.5: 0.5
+  distance_q32.5: 0.5
+  distance_q35: 0.5
+  distance_q37.5: 0.5
+  distance_q42.5: 0.5445575471164178
+  distance_q45: 0.5462097713524595
+  distance_q47.5: 0.5548493318250888
+  distance_q5: 0.5
+  distance_q52.5: 0.5626660770146102
+  distance_q55: 0.5689407403645225
+  distance_q57.5: 0.5689407403645225
+  distance_q62.5: 0.5740132047242372
+  distance_q65: 0.5931542255658884
+  distance_q67.5: 0.6110194028424392
+  distance_q7.5: 0.5
+  distance_q72.5: 0.6283727732509236
+  distance_q75: 0.6294826120312192
+  distance_q77.5: 0.6457336127768065
+  distance_q82.5: 0.7329807254291218
+  distance_q85: 0.7631384577433232
+  distance_q87.5: 0.7942490540729644
+  distance_q92.5: 0.8493334796268484
+  distance_q97.5: 0.9345731637934894
+source: frontier
