@@ -1,18 +1,20 @@
 # The second stage of seeds, written by `msgutil plan-seeds` from the first stage's CI widths
-# under results/study (docs/interpretations.md, "Second stage of seeds"); it runs where
-# study.second_stage.plan names this file.
-rule: fewest seeds at which the 95% CI (or the widest gap) would be narrower than
-  its margin
+# under results/study (docs/interpretations.md, "Second stage of seeds" and "The plan on paired
+# widths"); it runs where study.second_stage.plan names this file.
+rule: 'fewest seeds at which the 95% CI would be narrower than its margin: a claim''s
+  CI, an equal-load comparison''s paired CI of the mean difference over the common
+  loads'
 cap: 150
 first_stage_seeds: 30
+frontier_widths: paired
 points:
-  default: 142
+  default: 87
   lake_mask: 140
   patch_5m: 119
   patch_20m: 144
   patch_40m: 139
   jasper_ridge: 30
-  jasper_reservoir: 79
+  jasper_reservoir: 104
   per_set_thresholds: 111
   per_teammate_u: 34
   own_run_calibration: 34
@@ -27,10 +29,17 @@ points:
   matched: 144
   team_matched: 126
 frontier:
-  default: 142
-  jasper_reservoir: 39
+  default: 87
+  jasper_reservoir: 104
   team_matched: 126
   gp_l40: 105
+kept:
+  frontier:
+    team_matched: 30
+    gp_l40: 53
+  points:
+    gp_l40: 53
+    team_matched: 57
 estimands:
 - point: default
   kind: claim
@@ -5003,7 +5012,7 @@ estimands:
 - point: default
   kind: frontier
   estimand: action_vs_random_rmse_change_pct
-  width: 0.2795
+  width: 0.065
   margin: 1.84
   seeds: 30
   first_stage_verdict: equivalent
@@ -5011,23 +5020,23 @@ estimands:
 - point: default
   kind: frontier
   estimand: ego_reward_vs_distance_rmse_change_pct
-  width: 9.0117
+  width: 0.761
   margin: 1.84
-  seeds: 720
-  first_stage_verdict: undecided
-  within_cap: false
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
 - point: default
   kind: frontier
   estimand: ego_reward_vs_random_rmse_change_pct
-  width: 11.5749
+  width: 0.79
   margin: 1.84
-  seeds: 1188
-  first_stage_verdict: undecided
-  within_cap: false
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
 - point: default
   kind: frontier
   estimand: reward_vs_distance_rmse_change_pct
-  width: 0.5317
+  width: 0.0689
   margin: 1.84
   seeds: 30
   first_stage_verdict: equivalent
@@ -5035,63 +5044,63 @@ estimands:
 - point: default
   kind: frontier
   estimand: reward_vs_random_rmse_change_pct
-  width: 2.114
+  width: 0.2404
   margin: 1.84
-  seeds: 40
-  first_stage_verdict: undecided
+  seeds: 30
+  first_stage_verdict: equivalent
   within_cap: true
 - point: default
   kind: frontier
   estimand: action_vs_distance_rmse_mean_change_pct
-  width: 4.5818
+  width: 0.8266
   margin: 1.84
-  seeds: 187
-  first_stage_verdict: undecided
-  within_cap: false
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
 - point: default
   kind: frontier
   estimand: action_vs_random_rmse_mean_change_pct
-  width: 10.556
+  width: 6.248900000000001
   margin: 1.84
-  seeds: 988
+  seeds: 347
   first_stage_verdict: undecided
   within_cap: false
 - point: default
   kind: frontier
   estimand: ego_reward_vs_distance_rmse_mean_change_pct
-  width: 17.2633
+  width: 2.1525
   margin: 1.84
-  seeds: 2641
-  first_stage_verdict: undecided
-  within_cap: false
+  seeds: 42
+  first_stage_verdict: equivalent
+  within_cap: true
 - point: default
   kind: frontier
   estimand: ego_reward_vs_random_rmse_mean_change_pct
-  width: 18.7187
+  width: 4.4788
   margin: 1.84
-  seeds: 3105
+  seeds: 178
   first_stage_verdict: undecided
   within_cap: false
 - point: default
   kind: frontier
   estimand: reward_vs_distance_rmse_mean_change_pct
-  width: 13.7505
+  width: 3.1324
   margin: 1.84
-  seeds: 1676
-  first_stage_verdict: undecided
-  within_cap: false
+  seeds: 87
+  first_stage_verdict: equivalent
+  within_cap: true
 - point: default
   kind: frontier
   estimand: reward_vs_random_rmse_mean_change_pct
-  width: 16.105
+  width: 4.166399999999999
   margin: 1.84
-  seeds: 2299
+  seeds: 154
   first_stage_verdict: undecided
   within_cap: false
 - point: default
   kind: frontier
   estimand: action_vs_distance_field_rmse_change_pct
-  width: 0.0
+  width: 0.0042
   margin: 1.84
   seeds: 30
   first_stage_verdict: equivalent
@@ -5099,7 +5108,7 @@ estimands:
 - point: default
   kind: frontier
   estimand: action_vs_random_field_rmse_change_pct
-  width: 1.1201
+  width: 0.49509999999999993
   margin: 1.84
   seeds: 30
   first_stage_verdict: equivalent
@@ -5107,39 +5116,39 @@ estimands:
 - point: default
   kind: frontier
   estimand: ego_reward_vs_distance_field_rmse_change_pct
-  width: 3.5667
+  width: 0.7787
   margin: 1.84
-  seeds: 113
-  first_stage_verdict: worse
+  seeds: 30
+  first_stage_verdict: equivalent
   within_cap: true
 - point: default
   kind: frontier
   estimand: ego_reward_vs_random_field_rmse_change_pct
-  width: 3.9998
+  width: 0.5319
   margin: 1.84
-  seeds: 142
-  first_stage_verdict: undecided
+  seeds: 30
+  first_stage_verdict: equivalent
   within_cap: true
 - point: default
   kind: frontier
   estimand: reward_vs_distance_field_rmse_change_pct
-  width: 2.0415
+  width: 0.3357
   margin: 1.84
-  seeds: 37
+  seeds: 30
   first_stage_verdict: equivalent
   within_cap: true
 - point: default
   kind: frontier
   estimand: reward_vs_random_field_rmse_change_pct
-  width: 1.9176
+  width: 0.5682999999999999
   margin: 1.84
-  seeds: 33
+  seeds: 30
   first_stage_verdict: equivalent
   within_cap: true
 - point: default
   kind: frontier
   estimand: action_vs_distance_field_rmse_mean_change_pct
-  width: 0.7379
+  width: 0.1828
   margin: 1.84
   seeds: 30
   first_stage_verdict: equivalent
@@ -5147,7 +5156,7 @@ estimands:
 - point: default
   kind: frontier
   estimand: action_vs_random_field_rmse_mean_change_pct
-  width: 1.736
+  width: 1.0068
   margin: 1.84
   seeds: 30
   first_stage_verdict: equivalent
@@ -5155,39 +5164,39 @@ estimands:
 - point: default
   kind: frontier
   estimand: ego_reward_vs_distance_field_rmse_mean_change_pct
-  width: 3.295
+  width: 0.6249
   margin: 1.84
-  seeds: 97
-  first_stage_verdict: worse
+  seeds: 30
+  first_stage_verdict: equivalent
   within_cap: true
 - point: default
   kind: frontier
   estimand: ego_reward_vs_random_field_rmse_mean_change_pct
-  width: 3.6751
+  width: 0.7802
   margin: 1.84
-  seeds: 120
-  first_stage_verdict: undecided
+  seeds: 30
+  first_stage_verdict: equivalent
   within_cap: true
 - point: default
   kind: frontier
   estimand: reward_vs_distance_field_rmse_mean_change_pct
-  width: 2.6072
+  width: 0.7827000000000001
   margin: 1.84
-  seeds: 61
+  seeds: 30
   first_stage_verdict: equivalent
   within_cap: true
 - point: default
   kind: frontier
   estimand: reward_vs_random_field_rmse_mean_change_pct
-  width: 3.2496
+  width: 0.8505
   margin: 1.84
-  seeds: 94
-  first_stage_verdict: undecided
+  seeds: 30
+  first_stage_verdict: equivalent
   within_cap: true
 - point: jasper_reservoir
   kind: frontier
   estimand: action_vs_distance_rmse_change_pct
-  width: 0.0351
+  width: 0.0008
   margin: 1.84
   seeds: 30
   first_stage_verdict: equivalent
@@ -5195,7 +5204,7 @@ estimands:
 - point: jasper_reservoir
   kind: frontier
   estimand: action_vs_random_rmse_change_pct
-  width: 1.6206
+  width: 0.2083
   margin: 1.84
   seeds: 30
   first_stage_verdict: equivalent
@@ -5203,23 +5212,23 @@ estimands:
 - point: jasper_reservoir
   kind: frontier
   estimand: ego_reward_vs_distance_rmse_change_pct
-  width: 6.2628
+  width: 0.4021
   margin: 1.84
-  seeds: 348
-  first_stage_verdict: undecided
-  within_cap: false
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
 - point: jasper_reservoir
   kind: frontier
   estimand: ego_reward_vs_random_rmse_change_pct
-  width: 7.4048
+  width: 1.1059
   margin: 1.84
-  seeds: 486
-  first_stage_verdict: undecided
-  within_cap: false
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
 - point: jasper_reservoir
   kind: frontier
   estimand: reward_vs_distance_rmse_change_pct
-  width: 0.7999
+  width: 0.0416
   margin: 1.84
   seeds: 30
   first_stage_verdict: equivalent
@@ -5227,536 +5236,536 @@ estimands:
 - point: jasper_reservoir
   kind: frontier
   estimand: reward_vs_random_rmse_change_pct
-  width: 4.5494
+  width: 0.8449
   margin: 1.84
-  seeds: 184
-  first_stage_verdict: undecided
-  within_cap: false
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
 - point: jasper_reservoir
   kind: frontier
   estimand: action_vs_distance_rmse_mean_change_pct
-  width: 6.4235
+  width: 1.1602999999999999
   margin: 1.84
-  seeds: 366
-  first_stage_verdict: undecided
-  within_cap: false
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
 - point: jasper_reservoir
   kind: frontier
   estimand: action_vs_random_rmse_mean_change_pct
-  width: 9.8451
+  width: 3.0061
   margin: 1.84
-  seeds: 859
+  seeds: 81
   first_stage_verdict: better
-  within_cap: false
+  within_cap: true
 - point: jasper_reservoir
   kind: frontier
   estimand: ego_reward_vs_distance_rmse_mean_change_pct
-  width: 12.5469
+  width: 2.3792
   margin: 1.84
-  seeds: 1395
+  seeds: 51
+  first_stage_verdict: undecided
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: ego_reward_vs_random_rmse_mean_change_pct
+  width: 3.1482
+  margin: 1.84
+  seeds: 88
+  first_stage_verdict: undecided
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: reward_vs_distance_rmse_mean_change_pct
+  width: 2.4465
+  margin: 1.84
+  seeds: 54
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: reward_vs_random_rmse_mean_change_pct
+  width: 3.421
+  margin: 1.84
+  seeds: 104
+  first_stage_verdict: undecided
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: action_vs_distance_field_rmse_change_pct
+  width: 0.0175
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: action_vs_random_field_rmse_change_pct
+  width: 0.24629999999999996
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: ego_reward_vs_distance_field_rmse_change_pct
+  width: 0.14250000000000002
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: ego_reward_vs_random_field_rmse_change_pct
+  width: 0.2609
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: reward_vs_distance_field_rmse_change_pct
+  width: 0.1336
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: reward_vs_random_field_rmse_change_pct
+  width: 0.2953
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: action_vs_distance_field_rmse_mean_change_pct
+  width: 0.1582
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: action_vs_random_field_rmse_mean_change_pct
+  width: 0.4819
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: ego_reward_vs_distance_field_rmse_mean_change_pct
+  width: 0.30090000000000006
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: ego_reward_vs_random_field_rmse_mean_change_pct
+  width: 0.37110000000000004
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: reward_vs_distance_field_rmse_mean_change_pct
+  width: 0.3699
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: jasper_reservoir
+  kind: frontier
+  estimand: reward_vs_random_field_rmse_mean_change_pct
+  width: 0.4515
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: team_matched
+  kind: frontier
+  estimand: action_vs_distance_rmse_change_pct
+  width: 1.1149
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: team_matched
+  kind: frontier
+  estimand: action_vs_random_rmse_change_pct
+  width: 6.7356
+  margin: 1.84
+  seeds: 403
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: ego_reward_vs_distance_rmse_change_pct
+  width: 19.173000000000002
+  margin: 1.84
+  seeds: 3258
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: ego_reward_vs_random_rmse_change_pct
+  width: 18.3572
+  margin: 1.84
+  seeds: 2987
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: reward_vs_distance_rmse_change_pct
+  width: 18.497500000000002
+  margin: 1.84
+  seeds: 3032
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: reward_vs_random_rmse_change_pct
+  width: 17.1145
+  margin: 1.84
+  seeds: 2596
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: action_vs_distance_rmse_mean_change_pct
+  width: 19.233
+  margin: 1.84
+  seeds: 3278
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: action_vs_random_rmse_mean_change_pct
+  width: 31.432299999999998
+  margin: 1.84
+  seeds: 8755
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: ego_reward_vs_distance_rmse_mean_change_pct
+  width: 25.433699999999998
+  margin: 1.84
+  seeds: 5732
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: ego_reward_vs_random_rmse_mean_change_pct
+  width: 28.4148
+  margin: 1.84
+  seeds: 7155
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: reward_vs_distance_rmse_mean_change_pct
+  width: 30.037599999999998
+  margin: 1.84
+  seeds: 7995
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: reward_vs_random_rmse_mean_change_pct
+  width: 29.209
+  margin: 1.84
+  seeds: 7560
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: action_vs_distance_field_rmse_change_pct
+  width: 0.2365
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: team_matched
+  kind: frontier
+  estimand: action_vs_random_field_rmse_change_pct
+  width: 8.5378
+  margin: 1.84
+  seeds: 646
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: ego_reward_vs_distance_field_rmse_change_pct
+  width: 12.162700000000001
+  margin: 1.84
+  seeds: 1311
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: ego_reward_vs_random_field_rmse_change_pct
+  width: 21.209600000000002
+  margin: 1.84
+  seeds: 3987
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: reward_vs_distance_field_rmse_change_pct
+  width: 9.083400000000001
+  margin: 1.84
+  seeds: 732
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: reward_vs_random_field_rmse_change_pct
+  width: 14.0204
+  margin: 1.84
+  seeds: 1742
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: action_vs_distance_field_rmse_mean_change_pct
+  width: 9.187999999999999
+  margin: 1.84
+  seeds: 749
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: action_vs_random_field_rmse_mean_change_pct
+  width: 15.8897
+  margin: 1.84
+  seeds: 2238
+  first_stage_verdict: undecided
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: ego_reward_vs_distance_field_rmse_mean_change_pct
+  width: 16.899
+  margin: 1.84
+  seeds: 2531
   first_stage_verdict: worse
   within_cap: false
-- point: jasper_reservoir
-  kind: frontier
-  estimand: ego_reward_vs_random_rmse_mean_change_pct
-  width: 14.5708
-  margin: 1.84
-  seeds: 1882
-  first_stage_verdict: better
-  within_cap: false
-- point: jasper_reservoir
-  kind: frontier
-  estimand: reward_vs_distance_rmse_mean_change_pct
-  width: 10.0912
-  margin: 1.84
-  seeds: 903
-  first_stage_verdict: undecided
-  within_cap: false
-- point: jasper_reservoir
-  kind: frontier
-  estimand: reward_vs_random_rmse_mean_change_pct
-  width: 12.2313
-  margin: 1.84
-  seeds: 1326
-  first_stage_verdict: better
-  within_cap: false
-- point: jasper_reservoir
-  kind: frontier
-  estimand: action_vs_distance_field_rmse_change_pct
-  width: 0.5492
-  margin: 1.84
-  seeds: 30
-  first_stage_verdict: equivalent
-  within_cap: true
-- point: jasper_reservoir
-  kind: frontier
-  estimand: action_vs_random_field_rmse_change_pct
-  width: 1.2936
-  margin: 1.84
-  seeds: 30
-  first_stage_verdict: equivalent
-  within_cap: true
-- point: jasper_reservoir
-  kind: frontier
-  estimand: ego_reward_vs_distance_field_rmse_change_pct
-  width: 1.6626
-  margin: 1.84
-  seeds: 30
-  first_stage_verdict: equivalent
-  within_cap: true
-- point: jasper_reservoir
-  kind: frontier
-  estimand: ego_reward_vs_random_field_rmse_change_pct
-  width: 2.0299
-  margin: 1.84
-  seeds: 37
-  first_stage_verdict: equivalent
-  within_cap: true
-- point: jasper_reservoir
-  kind: frontier
-  estimand: reward_vs_distance_field_rmse_change_pct
-  width: 1.0887
-  margin: 1.84
-  seeds: 30
-  first_stage_verdict: equivalent
-  within_cap: true
-- point: jasper_reservoir
-  kind: frontier
-  estimand: reward_vs_random_field_rmse_change_pct
-  width: 1.8382
-  margin: 1.84
-  seeds: 30
-  first_stage_verdict: equivalent
-  within_cap: true
-- point: jasper_reservoir
-  kind: frontier
-  estimand: action_vs_distance_field_rmse_mean_change_pct
-  width: 0.9441
-  margin: 1.84
-  seeds: 30
-  first_stage_verdict: equivalent
-  within_cap: true
-- point: jasper_reservoir
-  kind: frontier
-  estimand: action_vs_random_field_rmse_mean_change_pct
-  width: 1.4135
-  margin: 1.84
-  seeds: 30
-  first_stage_verdict: equivalent
-  within_cap: true
-- point: jasper_reservoir
-  kind: frontier
-  estimand: ego_reward_vs_distance_field_rmse_mean_change_pct
-  width: 1.8395
-  margin: 1.84
-  seeds: 30
-  first_stage_verdict: equivalent
-  within_cap: true
-- point: jasper_reservoir
-  kind: frontier
-  estimand: ego_reward_vs_random_field_rmse_mean_change_pct
-  width: 2.0952
-  margin: 1.84
-  seeds: 39
-  first_stage_verdict: equivalent
-  within_cap: true
-- point: jasper_reservoir
-  kind: frontier
-  estimand: reward_vs_distance_field_rmse_mean_change_pct
-  width: 1.6619
-  margin: 1.84
-  seeds: 30
-  first_stage_verdict: equivalent
-  within_cap: true
-- point: jasper_reservoir
-  kind: frontier
-  estimand: reward_vs_random_field_rmse_mean_change_pct
-  width: 1.9439
-  margin: 1.84
-  seeds: 34
-  first_stage_verdict: equivalent
-  within_cap: true
-- point: team_matched
-  kind: frontier
-  estimand: action_vs_distance_rmse_change_pct
-  width: 3.7596
-  margin: 1.84
-  seeds: 126
-  first_stage_verdict: undecided
-  within_cap: true
-- point: team_matched
-  kind: frontier
-  estimand: action_vs_random_rmse_change_pct
-  width: 30.7507
-  margin: 1.84
-  seeds: 8380
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: ego_reward_vs_distance_rmse_change_pct
-  width: 204.2288
-  margin: 1.84
-  seeds: 369590
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: ego_reward_vs_random_rmse_change_pct
-  width: 163.2545
-  margin: 1.84
-  seeds: 236166
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: reward_vs_distance_rmse_change_pct
-  width: 51.8557
-  margin: 1.84
-  seeds: 23828
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: reward_vs_random_rmse_change_pct
-  width: 124.9795
-  margin: 1.84
-  seeds: 138409
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: action_vs_distance_rmse_mean_change_pct
-  width: 40.3107
-  margin: 1.84
-  seeds: 14399
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: action_vs_random_rmse_mean_change_pct
-  width: 73.6233
-  margin: 1.84
-  seeds: 48031
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: ego_reward_vs_distance_rmse_mean_change_pct
-  width: 217.55
-  margin: 1.84
-  seeds: 419377
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: ego_reward_vs_random_rmse_mean_change_pct
-  width: 190.7543
-  margin: 1.84
-  seeds: 322430
-  first_stage_verdict: better
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: reward_vs_distance_rmse_mean_change_pct
-  width: 78.8035
-  margin: 1.84
-  seeds: 55028
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: reward_vs_random_rmse_mean_change_pct
-  width: 100.6195
-  margin: 1.84
-  seeds: 89712
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: action_vs_distance_field_rmse_change_pct
-  width: 0.6447
-  margin: 1.84
-  seeds: 30
-  first_stage_verdict: equivalent
-  within_cap: true
-- point: team_matched
-  kind: frontier
-  estimand: action_vs_random_field_rmse_change_pct
-  width: 28.9591
-  margin: 1.84
-  seeds: 7432
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: ego_reward_vs_distance_field_rmse_change_pct
-  width: 165.3902
-  margin: 1.84
-  seeds: 242385
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: ego_reward_vs_random_field_rmse_change_pct
-  width: 152.9473
-  margin: 1.84
-  seeds: 207286
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: reward_vs_distance_field_rmse_change_pct
-  width: 35.7638
-  margin: 1.84
-  seeds: 11334
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: reward_vs_random_field_rmse_change_pct
-  width: 93.5793
-  margin: 1.84
-  seeds: 77598
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: action_vs_distance_field_rmse_mean_change_pct
-  width: 19.0857
-  margin: 1.84
-  seeds: 3228
-  first_stage_verdict: undecided
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: action_vs_random_field_rmse_mean_change_pct
-  width: 37.6413
-  margin: 1.84
-  seeds: 12555
-  first_stage_verdict: better
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: ego_reward_vs_distance_field_rmse_mean_change_pct
-  width: 110.5283
-  margin: 1.84
-  seeds: 108252
-  first_stage_verdict: undecided
-  within_cap: false
 - point: team_matched
   kind: frontier
   estimand: ego_reward_vs_random_field_rmse_mean_change_pct
-  width: 111.9499
+  width: 16.957
   margin: 1.84
-  seeds: 111054
-  first_stage_verdict: better
+  seeds: 2548
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: reward_vs_distance_field_rmse_mean_change_pct
-  width: 46.5142
+  width: 16.5877
   margin: 1.84
-  seeds: 19172
+  seeds: 2439
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: reward_vs_random_field_rmse_mean_change_pct
-  width: 77.1959
+  width: 16.7439
   margin: 1.84
-  seeds: 52805
+  seeds: 2485
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: action_vs_distance_rmse_change_pct
-  width: 3.4296
+  width: 0.5138
   margin: 1.84
-  seeds: 105
-  first_stage_verdict: undecided
+  seeds: 30
+  first_stage_verdict: equivalent
   within_cap: true
 - point: gp_l40
   kind: frontier
   estimand: action_vs_random_rmse_change_pct
-  width: 32.8491
+  width: 10.6456
   margin: 1.84
-  seeds: 9562
+  seeds: 1005
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_distance_rmse_change_pct
-  width: 237.1478
+  width: 26.714
   margin: 1.84
-  seeds: 498338
-  first_stage_verdict: undecided
+  seeds: 6324
+  first_stage_verdict: worse
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_random_rmse_change_pct
-  width: 220.8967
+  width: 28.1702
   margin: 1.84
-  seeds: 432379
+  seeds: 7032
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_distance_rmse_change_pct
-  width: 26.0
+  width: 5.2442
   margin: 1.84
-  seeds: 5991
+  seeds: 244
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_random_rmse_change_pct
-  width: 147.6274
+  width: 27.134800000000002
   margin: 1.84
-  seeds: 193117
+  seeds: 6525
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: action_vs_distance_rmse_mean_change_pct
-  width: 53.7355
+  width: 20.9511
   margin: 1.84
-  seeds: 25587
+  seeds: 3890
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: action_vs_random_rmse_mean_change_pct
-  width: 95.4062
+  width: 37.943200000000004
   margin: 1.84
-  seeds: 80657
+  seeds: 12758
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_distance_rmse_mean_change_pct
-  width: 245.1468
+  width: 45.181200000000004
   margin: 1.84
-  seeds: 532523
-  first_stage_verdict: undecided
+  seeds: 18089
+  first_stage_verdict: worse
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_random_rmse_mean_change_pct
-  width: 237.7915
+  width: 39.5092
   margin: 1.84
-  seeds: 501047
+  seeds: 13832
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_distance_rmse_mean_change_pct
-  width: 86.8533
+  width: 33.1074
   margin: 1.84
-  seeds: 66844
+  seeds: 9713
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_random_rmse_mean_change_pct
-  width: 193.2837
+  width: 34.5479
   margin: 1.84
-  seeds: 331037
+  seeds: 10577
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: action_vs_distance_field_rmse_change_pct
-  width: 14.202
+  width: 2.4281
   margin: 1.84
-  seeds: 1788
+  seeds: 53
   first_stage_verdict: undecided
-  within_cap: false
+  within_cap: true
 - point: gp_l40
   kind: frontier
   estimand: action_vs_random_field_rmse_change_pct
-  width: 35.5129
+  width: 7.0283
   margin: 1.84
-  seeds: 11176
+  seeds: 438
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_distance_field_rmse_change_pct
-  width: 112.2678
+  width: 13.8328
   margin: 1.84
-  seeds: 111686
+  seeds: 1696
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_random_field_rmse_change_pct
-  width: 111.3548
+  width: 14.6586
   margin: 1.84
-  seeds: 109877
+  seeds: 1905
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_distance_field_rmse_change_pct
-  width: 29.5108
+  width: 7.7689
   margin: 1.84
-  seeds: 7717
+  seeds: 535
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_random_field_rmse_change_pct
-  width: 107.3589
+  width: 14.668000000000001
   margin: 1.84
-  seeds: 102132
+  seeds: 1907
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: action_vs_distance_field_rmse_mean_change_pct
-  width: 19.1987
+  width: 7.0865
   margin: 1.84
-  seeds: 3267
+  seeds: 445
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: action_vs_random_field_rmse_mean_change_pct
-  width: 43.133
+  width: 19.274099999999997
   margin: 1.84
-  seeds: 16486
+  seeds: 3292
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_distance_field_rmse_mean_change_pct
-  width: 101.3007
+  width: 18.4947
   margin: 1.84
-  seeds: 90931
+  seeds: 3031
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_random_field_rmse_mean_change_pct
-  width: 100.7551
+  width: 19.0316
   margin: 1.84
-  seeds: 89954
+  seeds: 3210
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_distance_field_rmse_mean_change_pct
-  width: 45.396
+  width: 14.5748
   margin: 1.84
-  seeds: 18261
+  seeds: 1883
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_random_field_rmse_mean_change_pct
-  width: 93.3499
+  width: 23.7553
   margin: 1.84
-  seeds: 77218
+  seeds: 5001
   first_stage_verdict: undecided
   within_cap: false

@@ -1,17 +1,26 @@
 # The second stage of seeds, written by `msgutil plan-seeds` from the first stage's CI widths
-# under results/study (docs/interpretations.md, "Second stage of seeds"); it runs where
-# study.second_stage.plan names this file.
+# under results/study (docs/interpretations.md, "Second stage of seeds" and "The plan on paired
+# widths"); it runs where study.second_stage.plan names this file.
 # Only at team_matched, gp_l40; every other point keeps study.seeds.
-rule: fewest seeds at which the 95% CI (or the widest gap) would be narrower than
-  its margin
+rule: 'fewest seeds at which the 95% CI would be narrower than its margin: a claim''s
+  CI, an equal-load comparison''s paired CI of the mean difference over the common
+  loads'
 cap: 150
 first_stage_seeds: 30
+frontier_widths: paired
 points:
   gp_l40: 105
   team_matched: 126
 frontier:
   team_matched: 126
   gp_l40: 105
+kept:
+  frontier:
+    team_matched: 30
+    gp_l40: 53
+  points:
+    gp_l40: 53
+    team_matched: 57
 estimands:
 - point: gp_l40
   kind: claim
@@ -512,103 +521,103 @@ estimands:
 - point: team_matched
   kind: frontier
   estimand: action_vs_distance_rmse_change_pct
-  width: 3.7596
+  width: 1.1149
   margin: 1.84
-  seeds: 126
-  first_stage_verdict: undecided
+  seeds: 30
+  first_stage_verdict: equivalent
   within_cap: true
 - point: team_matched
   kind: frontier
   estimand: action_vs_random_rmse_change_pct
-  width: 30.7507
+  width: 6.7356
   margin: 1.84
-  seeds: 8380
+  seeds: 403
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: ego_reward_vs_distance_rmse_change_pct
-  width: 204.2288
+  width: 19.173000000000002
   margin: 1.84
-  seeds: 369590
+  seeds: 3258
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: ego_reward_vs_random_rmse_change_pct
-  width: 163.2545
+  width: 18.3572
   margin: 1.84
-  seeds: 236166
+  seeds: 2987
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: reward_vs_distance_rmse_change_pct
-  width: 51.8557
+  width: 18.497500000000002
   margin: 1.84
-  seeds: 23828
+  seeds: 3032
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: reward_vs_random_rmse_change_pct
-  width: 124.9795
+  width: 17.1145
   margin: 1.84
-  seeds: 138409
+  seeds: 2596
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: action_vs_distance_rmse_mean_change_pct
-  width: 40.3107
+  width: 19.233
   margin: 1.84
-  seeds: 14399
+  seeds: 3278
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: action_vs_random_rmse_mean_change_pct
-  width: 73.6233
+  width: 31.432299999999998
   margin: 1.84
-  seeds: 48031
+  seeds: 8755
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: ego_reward_vs_distance_rmse_mean_change_pct
-  width: 217.55
+  width: 25.433699999999998
   margin: 1.84
-  seeds: 419377
+  seeds: 5732
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: ego_reward_vs_random_rmse_mean_change_pct
-  width: 190.7543
+  width: 28.4148
   margin: 1.84
-  seeds: 322430
-  first_stage_verdict: better
+  seeds: 7155
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: reward_vs_distance_rmse_mean_change_pct
-  width: 78.8035
+  width: 30.037599999999998
   margin: 1.84
-  seeds: 55028
+  seeds: 7995
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: reward_vs_random_rmse_mean_change_pct
-  width: 100.6195
+  width: 29.209
   margin: 1.84
-  seeds: 89712
+  seeds: 7560
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: action_vs_distance_field_rmse_change_pct
-  width: 0.6447
+  width: 0.2365
   margin: 1.84
   seeds: 30
   first_stage_verdict: equivalent
@@ -616,283 +625,301 @@ estimands:
 - point: team_matched
   kind: frontier
   estimand: action_vs_random_field_rmse_change_pct
-  width: 28.9591
+  width: 8.5378
   margin: 1.84
-  seeds: 7432
+  seeds: 646
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: ego_reward_vs_distance_field_rmse_change_pct
-  width: 165.3902
+  width: 12.162700000000001
   margin: 1.84
-  seeds: 242385
+  seeds: 1311
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: ego_reward_vs_random_field_rmse_change_pct
-  width: 152.9473
+  width: 21.209600000000002
   margin: 1.84
-  seeds: 207286
+  seeds: 3987
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: reward_vs_distance_field_rmse_change_pct
-  width: 35.7638
+  width: 9.083400000000001
   margin: 1.84
-  seeds: 11334
+  seeds: 732
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: reward_vs_random_field_rmse_change_pct
-  width: 93.5793
+  width: 14.0204
   margin: 1.84
-  seeds: 77598
+  seeds: 1742
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: action_vs_distance_field_rmse_mean_change_pct
-  width: 19.0857
+  width: 9.187999999999999
   margin: 1.84
-  seeds: 3228
+  seeds: 749
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: action_vs_random_field_rmse_mean_change_pct
-  width: 37.6413
+  width: 15.8897
   margin: 1.84
-  seeds: 12555
-  first_stage_verdict: better
-  within_cap: false
-- point: team_matched
-  kind: frontier
-  estimand: ego_reward_vs_distance_field_rmse_mean_change_pct
-  width: 110.5283
-  margin: 1.84
-  seeds: 108252
+  seeds: 2238
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
-  estimand: ego_reward_vs_random_field_rmse_mean_change_pct
-  width: 111.9499
+  estimand: ego_reward_vs_distance_field_rmse_mean_change_pct
+  width: 16.899
   margin: 1.84
-  seeds: 111054
-  first_stage_verdict: better
+  seeds: 2531
+  first_stage_verdict: worse
+  within_cap: false
+- point: team_matched
+  kind: frontier
+  estimand: ego_reward_vs_random_field_rmse_mean_change_pct
+  width: 16.957
+  margin: 1.84
+  seeds: 2548
+  first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: reward_vs_distance_field_rmse_mean_change_pct
-  width: 46.5142
+  width: 16.5877
   margin: 1.84
-  seeds: 19172
+  seeds: 2439
   first_stage_verdict: undecided
   within_cap: false
 - point: team_matched
   kind: frontier
   estimand: reward_vs_random_field_rmse_mean_change_pct
-  width: 77.1959
+  width: 16.7439
   margin: 1.84
-  seeds: 52805
+  seeds: 2485
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: action_vs_distance_rmse_change_pct
-  width: 3.4296
+  width: 0.5138
   margin: 1.84
-  seeds: 105
-  first_stage_verdict: undecided
+  seeds: 30
+  first_stage_verdict: equivalent
   within_cap: true
 - point: gp_l40
   kind: frontier
   estimand: action_vs_random_rmse_change_pct
-  width: 32.8491
+  width: 10.6456
   margin: 1.84
-  seeds: 9562
+  seeds: 1005
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_distance_rmse_change_pct
-  width: 237.1478
+  width: 26.714
   margin: 1.84
-  seeds: 498338
-  first_stage_verdict: undecided
+  seeds: 6324
+  first_stage_verdict: worse
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_random_rmse_change_pct
-  width: 220.8967
+  width: 28.1702
   margin: 1.84
-  seeds: 432379
+  seeds: 7032
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_distance_rmse_change_pct
-  width: 26.0
+  width: 5.2442
   margin: 1.84
-  seeds: 5991
+  seeds: 244
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_random_rmse_change_pct
-  width: 147.6274
+  width: 27.134800000000002
   margin: 1.84
-  seeds: 193117
+  seeds: 6525
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: action_vs_distance_rmse_mean_change_pct
-  width: 53.7355
+  width: 20.9511
   margin: 1.84
-  seeds: 25587
+  seeds: 3890
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: action_vs_random_rmse_mean_change_pct
-  width: 95.4062
+  width: 37.943200000000004
   margin: 1.84
-  seeds: 80657
+  seeds: 12758
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_distance_rmse_mean_change_pct
-  width: 245.1468
+  width: 45.181200000000004
   margin: 1.84
-  seeds: 532523
-  first_stage_verdict: undecided
+  seeds: 18089
+  first_stage_verdict: worse
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_random_rmse_mean_change_pct
-  width: 237.7915
+  width: 39.5092
   margin: 1.84
-  seeds: 501047
+  seeds: 13832
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_distance_rmse_mean_change_pct
-  width: 86.8533
+  width: 33.1074
   margin: 1.84
-  seeds: 66844
+  seeds: 9713
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_random_rmse_mean_change_pct
-  width: 193.2837
+  width: 34.5479
   margin: 1.84
-  seeds: 331037
+  seeds: 10577
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: action_vs_distance_field_rmse_change_pct
-  width: 14.202
+  width: 2.4281
   margin: 1.84
-  seeds: 1788
+  seeds: 53
   first_stage_verdict: undecided
-  within_cap: false
+  within_cap: true
 - point: gp_l40
   kind: frontier
   estimand: action_vs_random_field_rmse_change_pct
-  width: 35.5129
+  width: 7.0283
   margin: 1.84
-  seeds: 11176
+  seeds: 438
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_distance_field_rmse_change_pct
-  width: 112.2678
+  width: 13.8328
   margin: 1.84
-  seeds: 111686
+  seeds: 1696
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_random_field_rmse_change_pct
-  width: 111.3548
+  width: 14.6586
   margin: 1.84
-  seeds: 109877
+  seeds: 1905
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_distance_field_rmse_change_pct
-  width: 29.5108
+  width: 7.7689
   margin: 1.84
-  seeds: 7717
+  seeds: 535
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_random_field_rmse_change_pct
-  width: 107.3589
+  width: 14.668000000000001
   margin: 1.84
-  seeds: 102132
+  seeds: 1907
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: action_vs_distance_field_rmse_mean_change_pct
-  width: 19.1987
+  width: 7.0865
   margin: 1.84
-  seeds: 3267
+  seeds: 445
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: action_vs_random_field_rmse_mean_change_pct
-  width: 43.133
+  width: 19.274099999999997
   margin: 1.84
-  seeds: 16486
+  seeds: 3292
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_distance_field_rmse_mean_change_pct
-  width: 101.3007
+  width: 18.4947
   margin: 1.84
-  seeds: 90931
+  seeds: 3031
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: ego_reward_vs_random_field_rmse_mean_change_pct
-  width: 100.7551
+  width: 19.0316
   margin: 1.84
-  seeds: 89954
+  seeds: 3210
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_distance_field_rmse_mean_change_pct
-  width: 45.396
+  width: 14.5748
   margin: 1.84
-  seeds: 18261
+  seeds: 1883
   first_stage_verdict: undecided
   within_cap: false
 - point: gp_l40
   kind: frontier
   estimand: reward_vs_random_field_rmse_mean_change_pct
-  width: 93.3499
+  width: 23.7553
   margin: 1.84
-  seeds: 77218
+  seeds: 5001
   first_stage_verdict: undecided
   within_cap: false
 selected_points:
 - team_matched
 - gp_l40
+pending:
+  default: 87
+  lake_mask: 140
+  patch_5m: 119
+  patch_20m: 144
+  patch_40m: 139
+  jasper_reservoir: 104
+  per_set_thresholds: 111
+  per_teammate_u: 34
+  own_run_calibration: 34
+  fixed_thresholds: 148
+  radius_cells: 42
+  gp_l10: 118
+  gp_l20: 56
+  gp_zero_mean: 80
+  reads_values: 125
+  reads_values_l40: 31
+  matched: 144

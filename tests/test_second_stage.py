@@ -63,17 +63,43 @@ def test_the_plan_reads_no_estimate_and_no_verdict():
     assert [e["seeds"] for e in one["estimands"]] == [e["seeds"] for e in other["estimands"]]
 
 
-def comparisons(widths, margin=1.0):
+def paired(widths, margin=1.0, verdict="undecided"):
     n = len(widths)
     return pd.DataFrame({"method": ["action"] * n, "control": [f"c{i}" for i in range(n)],
                          "error": "rmse_change_pct", "n_loads": [3] * (n - 1) + [0],
-                         "largest_width": widths, "margin": margin, "statement": "undecided"})
+                         "difference": 0.0, "ci_low": -np.asarray(widths) / 2, "ci_high": np.asarray(widths) / 2,
+                         "margin": margin, "verdict": verdict, "statement": "cannot be told"})
 
 
 def test_a_frontier_points_study_point_gets_at_least_its_frontiers_seeds():
-    plan = second_stage.plan({"a": claims([0.5]), "b": claims([0.5])}, {"a": comparisons([2.0, 9.0])}, 30, 150)
+    plan = second_stage.plan({"a": claims([0.5]), "b": claims([0.5])}, {"a": paired([2.0, 9.0])}, 30, 150)
     assert plan["frontier"] == {"a": 121}  # the comparison without a common load is no estimand
     assert plan["points"] == {"a": 121, "b": 30}
+    assert plan["frontier_widths"] == "paired"
+
+
+def test_a_comparisons_width_is_its_paired_ci_of_the_first_stage():
+    (estimand,) = second_stage.plan({}, {"a": paired([2.0, 9.0])}, 30, 150)["estimands"]
+    assert estimand["estimand"] == "action_vs_c0_rmse_change_pct" and estimand["width"] == 2.0
+    # its first-stage verdict is the paired one, and a change is judged against the paired verdict
+    plan = second_stage.plan({}, {"a": paired([2.0, 9.0])}, 30, 150)
+    assert second_stage.changed_verdicts(plan, {}, {"a": paired([1.0, 1.0], verdict="better")}) == [
+        {"point": "a", "kind": "frontier", "estimand": "action_vs_c0_rmse_change_pct",
+         "first_stage": "undecided", "now": "better"}]
+    assert second_stage.changed_verdicts(plan, {}, {"a": paired([1.0, 1.0])}) == []
+
+
+def test_a_plan_made_before_the_paired_rule_is_judged_by_the_overlap_statement():
+    old = {"estimands": [{"point": "a", "kind": "frontier", "estimand": "action_vs_c0_rmse_change_pct",
+                          "first_stage_verdict": "cannot be told"}]}
+    assert second_stage.changed_verdicts(old, {}, {"a": paired([1.0, 1.0], verdict="better")}) == []
+
+
+def test_recorded_claims_stand_for_a_second_stage_points_first_stage():
+    first = second_stage.plan({"a": claims([0.5, 2.0])}, {}, 30, 150)
+    again = second_stage.plan({"a": None, "b": claims([1.5])}, {}, 30, 150, second_stage.recorded_claims(first))
+    assert again["points"] == {"a": 121, "b": 68}
+    assert [e for e in again["estimands"] if e["point"] == "a"] == first["estimands"]
 
 
 def test_changed_verdicts_compare_the_first_stage_with_now():
@@ -151,11 +177,15 @@ def test_the_committed_plan_follows_from_its_own_widths_by_the_rule():
     for e in plan["estimands"]:
         assert e["seeds"] == second_stage.seeds_for_width(e["width"], e["margin"], n1)
         assert e["within_cap"] == (e["seeds"] <= cap)
-    for kind, seeds in (("claim", plan["points"]), ("frontier", plan["frontier"])):
-        for point, n in seeds.items():
+    assert plan["frontier_widths"] == "paired"
+    for kind, key in (("claim", "points"), ("frontier", "frontier")):
+        kept = plan["kept"][key]
+        for point, n in plan[key].items():
             asked = [e["seeds"] for e in plan["estimands"] if e["point"] == point and e["kind"] == kind
                      and e["within_cap"]]
-            assert n >= max([n1, *asked]) and (kind == "claim" or n == max([n1, *asked]))
+            assert n >= max([n1, *asked])
+            if kind == "frontier":  # the rule's seeds, or more that an earlier plan ran
+                assert (kept[point] == max([n1, *asked]) < n) if point in kept else n == max([n1, *asked])
 
 
 def test_plan_seeds_reads_the_first_stage_and_refuses_a_second(tmp_path):
@@ -181,8 +211,59 @@ def test_plan_seeds_reads_the_first_stage_and_refuses_a_second(tmp_path):
     assert {e["point"] for e in only_b["estimands"]} == {"b"}
     with pytest.raises(SystemExit, match=r"--points: not study points of the plan: \['c'\]"):
         cli.main([*args, "--points", "c"])
-    with pytest.raises(SystemExit, match="study.second_stage.plan is set"):
-        cli.main(committed_only)  # the committed config runs a plan
     claims([0.5, 2.0]).assign(n_seeds=121).to_csv(tmp_path / "study" / "a" / "stats" / "claims.csv", index=False)
-    with pytest.raises(SystemExit, match="not from study.seeds = 30 first-stage seeds"):
+    with pytest.raises(SystemExit, match="claims of a are not from study.seeds = 30 first-stage seeds"):
         cli.main(args)
+    # a second stage's claims: the running plan's record of the first stage stands for them
+    running = tmp_path / "running.yaml"
+    running.write_text(yaml.safe_dump(second_stage.restrict(second_stage.plan(
+        {"a": claims([0.5, 2.0]), "b": claims([1.5])}, {}, 30, 150), ["a"])))
+    cfg.write_text(cfg.read_text().replace("plan: null", f"plan: {running}"))
+    assert cli.main(args) == 0
+    assert yaml.safe_load(out.read_text())["points"] == {"a": 121, "b": 68}
+
+
+def test_plan_seeds_needs_every_frontier_points_first_stage_paired_comparisons(tmp_path):
+    from msgutil import cli  # noqa: PLC0415
+
+    committed = yaml.safe_load((CONFIG / "config.yaml").read_text())["study"]["points"]
+    cfg = tmp_path / "cfg.yaml"
+    cfg.write_text(yaml.safe_dump({"study": {"dir": str(tmp_path / "study"), "points": dict.fromkeys(committed)
+                                             | {"a": {}}, "match": None, "match_team": None,
+                                             "second_stage": {"plan": None}}, "frontier": {"points": ["a"]}}))
+    stats = tmp_path / "study" / "a" / "stats"
+    stats.mkdir(parents=True)
+    claims([0.5]).assign(n_seeds=30).to_csv(stats / "claims.csv", index=False)
+    args = ["plan-seeds", "--config", str(CONFIG / "config.yaml"), "--config", str(cfg),
+            "--out", str(tmp_path / "plan.yaml")]
+    with pytest.raises(SystemExit, match="frontier_paired_first_stage.csv not found"):
+        cli.main(args)
+    paired([2.0, 9.0]).assign(n_seeds=31).to_csv(stats / "frontier_paired_first_stage.csv", index=False)
+    with pytest.raises(SystemExit, match=r"not from study.seeds = 30 seeds: \{'a': \[31\]\}"):
+        cli.main(args)
+    paired([2.0, 9.0]).assign(n_seeds=30).to_csv(stats / "frontier_paired_first_stage.csv", index=False)
+    assert cli.main(args) == 0
+    assert yaml.safe_load((tmp_path / "plan.yaml").read_text())["frontier"] == {"a": 121}
+
+
+def test_a_restricted_plan_names_the_points_still_pending():
+    from msgutil.reports.study import second_stage_lines  # noqa: PLC0415
+
+    plan = second_stage.plan({"a": claims([2.0]), "b": claims([1.5]), "c": claims([0.5])}, {}, 30, 150)
+    only_a = second_stage.restrict(plan, ["a"])
+    assert only_a["pending"] == {"b": 68}  # c keeps the first stage's seeds: nothing pending
+    assert "Still pending (the whole plan gives them more seeds, not yet run): `b` (68)." in "\n".join(
+        second_stage_lines(only_a, [], "claim"))
+
+
+def test_a_point_keeps_the_seeds_an_earlier_plan_ran_where_the_rule_asks_for_fewer():
+    from msgutil.reports.study import second_stage_lines  # noqa: PLC0415
+
+    ran = {"points": {"a": 105, "b": 40}, "frontier": {"a": 105}}
+    plan = second_stage.plan({"a": claims([1.5]), "b": claims([2.0])}, {"a": paired([1.5, 9.0])}, 30, 150,
+                             ran=ran)
+    assert plan["points"] == {"a": 105, "b": 121} and plan["frontier"] == {"a": 105}
+    assert plan["kept"] == {"points": {"a": 68}, "frontier": {"a": 68}}
+    text = "\n".join(second_stage_lines(second_stage.restrict(plan, ["a"]), [], "frontier"))
+    assert "where this rule asks for fewer, since seeds whose results are known are not dropped: `a` 105 (the " \
+           "rule: 68 for the point, 68 for its frontier)." in text

@@ -72,19 +72,21 @@ def simulate(args) -> int:
 
 
 def plan_seeds(args) -> int:
-    """Write the second stage's plan (``msgutil.stats.second_stage``) from the committed
-    first-stage claims and frontier comparisons of every study point."""
+    """Write the second stage's plan (``msgutil.stats.second_stage``) from the first stage of
+    every study point: its claims (where the committed claims are a second stage's, the claim
+    estimands the running plan recorded) and the paired comparisons of the first stage's seeds
+    at every frontier point (frontier_paired_first_stage.csv); a point keeps the seeds the
+    running plan gave it where the rule asks for fewer."""
     import pandas as pd  # noqa: PLC0415 - `simulate` needs no pandas
     import yaml  # noqa: PLC0415
 
     from msgutil.stats import second_stage  # noqa: PLC0415
 
     config = config_mod.load(*(args.config or [DEFAULT_CONFIG]))
-    study = config["study"]
-    if study["second_stage"]["plan"] is not None:
-        raise SystemExit("error: study.second_stage.plan is set, so the study's outputs are a second stage's; "
-                         "a plan is made from the first stage (study.second_stage.plan: null)")
-    names = list(config_mod.study_points(config))
+    study, first = config["study"], config["study"]["seeds"]
+    running = study["second_stage"]["plan"]
+    earlier = yaml.safe_load(Path(running).read_text()) if running else {"estimands": []}
+    recorded = second_stage.recorded_claims(earlier)
 
     def frame(name, file):
         path = Path(study["dir"]) / name / "stats" / file
@@ -92,13 +94,21 @@ def plan_seeds(args) -> int:
             raise SystemExit(f"error: {path} not found; run `snakemake --cores 2 study frontier` first")
         return pd.read_csv(path)
 
-    claims = {name: frame(name, "claims.csv") for name in names}
-    wrong = {n: sorted(set(f["n_seeds"].dropna().astype(int))) for n, f in claims.items()
-             if set(f["n_seeds"].dropna().astype(int)) - {study["seeds"]}}
+    def first_stage(name, claims):
+        if set(claims["n_seeds"].dropna().astype(int)) == {first}:
+            return claims
+        if name not in recorded:
+            raise SystemExit(f"error: the claims of {name} are not from study.seeds = {first} first-stage seeds, "
+                             f"and the running plan (study.second_stage.plan) records none of its first stage")
+        return None
+
+    claims = {name: first_stage(name, frame(name, "claims.csv")) for name in config_mod.study_points(config)}
+    paired = {name: frame(name, "frontier_paired_first_stage.csv") for name in config["frontier"]["points"]}
+    wrong = {n: sorted(set(f["n_seeds"].astype(int))) for n, f in paired.items() if set(f["n_seeds"]) - {first}}
     if wrong:
-        raise SystemExit(f"error: claims not from study.seeds = {study['seeds']} first-stage seeds: {wrong}")
-    comparisons = {name: frame(name, "frontier_comparisons.csv") for name in config["frontier"]["points"]}
-    plan = second_stage.plan(claims, comparisons, study["seeds"], study["second_stage"]["cap"])
+        raise SystemExit(f"error: first-stage paired comparisons not from study.seeds = {first} seeds: {wrong}")
+    plan = second_stage.plan(claims, paired, first, study["second_stage"]["cap"], recorded,
+                             {key: earlier.get(key, {}) for key in ("points", "frontier")})
     if args.points:
         try:
             plan = second_stage.restrict(plan, args.points)
@@ -106,8 +116,8 @@ def plan_seeds(args) -> int:
             raise SystemExit(f"error: --points: {err}") from None
     only = f"# Only at {', '.join(args.points)}; every other point keeps study.seeds.\n" if args.points else ""
     header = (f"# The second stage of seeds, written by `msgutil plan-seeds` from the first stage's CI widths\n"
-              f"# under {study['dir']} (docs/interpretations.md, \"Second stage of seeds\"); it runs where\n"
-              f"# study.second_stage.plan names this file.\n{only}")
+              f"# under {study['dir']} (docs/interpretations.md, \"Second stage of seeds\" and \"The plan on paired\n"
+              f"# widths\"); it runs where study.second_stage.plan names this file.\n{only}")
     Path(args.out).write_text(header + yaml.safe_dump(plan, sort_keys=False, allow_unicode=True))
     print(f"wrote {args.out}: seeds per point {plan['points']}")
     return 0

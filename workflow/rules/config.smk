@@ -181,7 +181,7 @@ RULE_KEYS = {
     ],
     "simulate": ["mission", "network", "sensor"],
     "point_statistics": ["statistics", "mission.n_robots", "mission.budget"],
-    "frontier_table": ["statistics"],
+    "frontier_table": ["statistics", "study.seeds"],
     "replication_report": ["mission.n_robots", "mission.budget"],
 }
 

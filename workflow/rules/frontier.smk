@@ -67,6 +67,7 @@ rule frontier_table:
         paired="{root}/stats/frontier_paired.csv",
         paired_loads="{root}/stats/frontier_paired_loads.csv",
         below_always="{root}/stats/frontier_below_always.csv",
+        first_stage="{root}/stats/frontier_paired_first_stage.csv",
     log:
         "{root}/logs/frontier_table.log",
     conda:

@@ -287,6 +287,7 @@ FRONTIER_FILES = [
     "stats/frontier_paired.csv",
     "stats/frontier_paired_loads.csv",
     "stats/frontier_below_always.csv",
+    "stats/frontier_paired_first_stage.csv",
 ]
 
 

@@ -1,6 +1,6 @@
 """rule frontier_table: load and RMSE change with seed-bootstrap CIs per method and percentile,
 the frontier claims (each utility against distance-only at equal load) and the paired
-comparisons at equal load."""
+comparisons at equal load, also of the first stage's seeds alone."""
 
 from msgutil.stages import outputs
 from msgutil.jobs import job
@@ -20,5 +20,6 @@ with job(snakemake.log[0], snakemake.threads):
             "comparisons": snakemake.output.paired,
             "loads": snakemake.output.paired_loads,
             "below_always": snakemake.output.below_always,
+            "first_stage": snakemake.output.first_stage,
         },
     )

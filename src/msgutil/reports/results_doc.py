@@ -115,7 +115,8 @@ def frontier(comparisons: dict[str, pd.DataFrame]) -> str:
 
 def second_stage(plan_ran: dict, plan_whole: dict, claims: pd.DataFrame,
                  comparisons: dict[str, pd.DataFrame]) -> str:
-    """The seeds of the plan that ran and of the whole plan, and the verdicts that changed."""
+    """The seeds of the plan that ran and of the whole plan, and the verdicts that changed
+    (``comparisons``: the frames of the plan's frontier verdicts, ``second_stage.FRONTIER_WIDTHS``)."""
     by_point = {p: rows for p, rows in claims.groupby("point", sort=False) if p in plan_ran["points"]}
     changed = changed_verdicts(plan_ran, by_point, {p: f for p, f in comparisons.items() if p in plan_ran["points"]})
     kinds = pd.Series([c["kind"] for c in changed], dtype=object).value_counts()
@@ -124,6 +125,6 @@ def second_stage(plan_ran: dict, plan_whole: dict, claims: pd.DataFrame,
     first = plan_whole["first_stage_seeds"]
     return (
         f"The plan that ran gives {ran} seeds (first stage {first}, cap {plan_whole['cap']}); "
-        f"{kinds.get('claim', 0)} claim verdicts and {kinds.get('frontier', 0)} equal-load statements changed "
+        f"{kinds.get('claim', 0)} claim verdicts and {kinds.get('frontier', 0)} equal-load verdicts changed "
         f"between the stages. The whole plan would add {sum(n - first for n in others.values()):,} seeds over "
         f"the other {len(others)} points ({min(others.values())} to {max(others.values())} each).\n")

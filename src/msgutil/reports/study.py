@@ -338,12 +338,25 @@ def second_stage_lines(plan: dict, changed: list[dict], kind: str) -> list[str]:
     lines = ["## Second stage of seeds", "",
              f"Rule, fixed before the second stage ran (docs/interpretations.md, \"Second stage of seeds\"): "
              f"{plan['rule']}, from the first stage's {plan['first_stage_seeds']} seeds, at most "
-             f"{plan['cap']} per point. It reads the first stage's CI widths only.", "",
+             f"{plan['cap']} per point. It reads the first stage's CI widths only"
+             + ("; an equal-load comparison's is its paired CI's." if plan.get("frontier_widths") == "paired" else "."), "",
              "| Point | Seeds | Of them for its frontier |", "|:---|---:|---:|"]
     lines += [f"| `{p}` | {n} | {plan['frontier'].get(p, '')} |" for p, n in plan["points"].items()]
+    kept = plan.get("kept", {})
+    if any(kept.values()):
+        said = [f"`{p}` {plan['points'][p]} (the rule: {n} for the point"
+                + (f", {kept['frontier'][p]} for its frontier)" if p in kept.get("frontier", {}) else ")")
+                for p, n in kept.get("points", {}).items()]
+        said += [f"`{p}`'s frontier {plan['frontier'][p]} (the rule: {n})"
+                 for p, n in kept.get("frontier", {}).items() if p not in kept.get("points", {})]
+        lines += ["", "These keep the seeds an earlier plan ran where this rule asks for fewer, since seeds whose "
+                  "results are known are not dropped: " + "; ".join(said) + "."]
     if plan.get("selected_points"):
         lines += ["", f"The second stage ran at these points only (`msgutil plan-seeds --points`); every other "
                   f"point keeps its {plan['first_stage_seeds']} first-stage seeds."]
+        if plan.get("pending"):
+            lines += ["", "Still pending (the whole plan gives them more seeds, not yet run): "
+                      + ", ".join(f"`{p}` ({n})" for p, n in plan["pending"].items()) + "."]
     beyond = [e for e in plan["estimands"] if e["kind"] == kind and not e["within_cap"]]
     of, other = SECOND_STAGE_KINDS[kind]
     lines += ["", f"{len(beyond)} of the {of} would need more than {plan['cap']} seeds: the second stage "

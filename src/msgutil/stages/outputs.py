@@ -233,6 +233,20 @@ def team_matched_summary(choice: dict) -> dict:
     }
 
 
+def _frontier(config: dict, cells: pd.DataFrame, sweep: dict, thresholds: dict, sweep_steps: dict | None):
+    """(table, draws) of ``frontier.frontier_rows`` from loaded frames and thresholds.yaml paths."""
+    stats_ = config["statistics"]
+    return frontier.frontier_rows(
+        cells, sweep, {pct: experiment.read_thresholds(path) for pct, path in thresholds.items()},
+        stats_["n_resamples"], stats_["seed"],
+        {pct: read_yaml(path).get("percentile_of", {}) for pct, path in thresholds.items()}, sweep_steps)
+
+
+def _first_seeds(frame: pd.DataFrame, n_seeds: int) -> pd.DataFrame:
+    """The rows of ``frame`` (cells or steps) of seeds below ``n_seeds``."""
+    return frame[frame["seed"] < n_seeds]
+
+
 def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dict, out_csv,
                    point: str | None = None, out_comparisons_csv=None, out_claims_csv=None,
                    sweep_steps: dict | None = None, out_paired: dict | None = None) -> None:
@@ -241,24 +255,18 @@ def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dic
     load of infinite-utility messages of each row, every utility x control x reading
     comparison at equal load (``controls.comparisons``) and the point's frontier claims
     ("beats distance-only at equal load", ``controls.frontier_claims``) beside it; with
-    ``out_paired`` {"comparisons", "loads", "below_always": CSV path} the same comparisons by
-    the paired rule, per comparison and per load, and every curve's points against Always
-    (``msgutil.stats.paired``)."""
-    stats_ = config["statistics"]
+    ``out_paired`` {"comparisons", "loads", "below_always", "first_stage": CSV path} the same
+    comparisons by the paired rule, per comparison and per load, every curve's points against
+    Always (``msgutil.stats.paired``), and the paired comparisons of the first stage's seeds
+    alone (those below ``study.seeds``), which the plan of the second stage reads."""
     cells = pd.read_parquet(point_cells)
-    table, draws = frontier.frontier_rows(
-        cells,
-        {pct: pd.read_parquet(path) for pct, path in sweep_cells.items()},
-        {pct: experiment.read_thresholds(path) for pct, path in thresholds.items()},
-        stats_["n_resamples"],
-        stats_["seed"],
-        {pct: read_yaml(path).get("percentile_of", {}) for pct, path in thresholds.items()},
-        None if sweep_steps is None else {pct: pd.read_parquet(path) for pct, path in sweep_steps.items()},
-    )
+    sweep = {pct: pd.read_parquet(path) for pct, path in sweep_cells.items()}
+    steps = None if sweep_steps is None else {pct: pd.read_parquet(path) for pct, path in sweep_steps.items()}
+    table, draws = _frontier(config, cells, sweep, thresholds, steps)
     _write_csv(table, out_csv)
     if out_comparisons_csv is None:
         return
-    margin = stats_["margins"]["rmse_pct"]
+    margin = config["statistics"]["margins"]["rmse_pct"]
     found = control_stats.comparisons(table, margin, int(cells["seed"].nunique()))
     _write_csv(found, out_comparisons_csv)
     _write_csv(control_stats.frontier_claims(point, found), out_claims_csv)
@@ -269,6 +277,15 @@ def frontier_table(config: dict, point_cells, sweep_cells: dict, thresholds: dic
     _write_csv(per_load, out_paired["loads"])
     below = [paired.below_always(table, draws, e) for e in control_stats.readings(table)]
     _write_csv(pd.concat(below, ignore_index=True), out_paired["below_always"])
+    first = config["study"]["seeds"]
+    if cells["seed"].max() >= first:
+        first_cells = _first_seeds(cells, first)
+        table, draws = _frontier(config, first_cells, {p: _first_seeds(f, first) for p, f in sweep.items()},
+                                 thresholds, None if steps is None else
+                                 {p: _first_seeds(f, first) for p, f in steps.items()})
+        found = control_stats.comparisons(table, margin, int(first_cells["seed"].nunique()))
+        summaries = paired.comparisons(table, draws, found, margin)[0]
+    _write_csv(summaries, out_paired["first_stage"])
 
 
 def frontier_title(point: str, comparisons_csv) -> str:
@@ -316,13 +333,17 @@ def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs:
         }
         for (point, title), table_ci, claims_csv in zip(names.items(), tables_ci, claims_csvs, strict=True)
     }
+    paired_found = _paired_frames(paired_csvs or {})
     stage = []
     if plan_yaml:
         plan = read_yaml(plan_yaml)
-        found = {env["point"]: env["comparisons"] for env in envs.values() if env["comparisons"] is not None}
+        if plan.get("frontier_widths") == "paired":
+            found = {point: frames[0] for point, frames in paired_found.items()}
+        else:
+            found = {env["point"]: env["comparisons"] for env in envs.values() if env["comparisons"] is not None}
         stage = study_report.second_stage_lines(plan, second_stage.changed_verdicts(plan, {}, found), "frontier")
     write_text(out_md, environments_report.environments_markdown(envs, read_yaml(reported_yaml), max_load, stage,
-                                                                 _paired_frames(paired_csvs or {})))
+                                                                 paired_found))
 
 
 def paired_report(points: dict, max_load: float, out_md) -> None:
@@ -353,7 +374,7 @@ def findings(config: dict, reported_yaml="paper/reported.yaml") -> dict[str, dic
     plan = config["study"]["second_stage"]["plan"]
     paired_found = _paired_frames({
         p: [study_dir / p / "stats" / name for name in ("frontier_paired.csv", "frontier_below_always.csv")]
-        for p in config["frontier"]["points"] if (study_dir / p / "stats" / "frontier_paired.csv").exists()})
+        for p in published_frontier_points(config)})
     readme = findings_report.findings_markdown(study_claims, table, wilcoxon, reported, comparisons,
                                                float(fitted.group(1)), paired_found)
     results = {
@@ -363,10 +384,28 @@ def findings(config: dict, reported_yaml="paper/reported.yaml") -> dict[str, dic
         "frontier": results_doc.frontier(comparisons),
     }
     if plan:
+        ran = read_yaml(plan)
+        judged = ({p: frames[0] for p, frames in paired_found.items()} if ran.get("frontier_widths") == "paired"
+                  else comparisons)
         results["second-stage"] = results_doc.second_stage(
-            read_yaml(plan), read_yaml(Path(plan).parent / "second_stage.yaml"), study_claims, comparisons)
+            ran, read_yaml(Path(plan).parent / "second_stage.yaml"), study_claims, judged)
     return {"README.md": {"findings": readme}, "docs/results.md": results,
             "docs/data.md": {"published": published_text(study_dir)}}
+
+
+def published_frontier_points(config: dict) -> list[str]:
+    """The frontier points of ``config`` whose point root and every frontier root are in the
+    published data's manifest (the points the paired report covers, as the workflow's
+    PUBLISHED_FRONTIERS), in frontier.points order."""
+    from msgutil.config import frontier_roots, study_points  # noqa: PLC0415
+    from msgutil.experiment import published  # noqa: PLC0415
+
+    manifest = published.read_manifest(Path(config["study"]["dir"]) / published.MANIFEST)
+    points = study_points(config)
+    roots = frontier_roots(config, points)
+    return [name for name in config["frontier"]["points"]
+            if points[name]["output"]["dir"] in manifest
+            and all(r in manifest for r, (p, _, _) in roots.items() if p == points[name]["output"]["dir"])]
 
 
 def published_text(study_dir: Path) -> str:
@@ -378,8 +417,15 @@ def published_text(study_dir: Path) -> str:
     if not manifest:
         return "No root is published yet.\n"
     size = sum(Path(published.table_path(root, table)).stat().st_size for root in manifest for table in published.TABLES)
-    points = [root for root in manifest if "/frontier/" not in root and root.startswith(f"{study_dir}/")]
+    inside = [Path(root).relative_to(study_dir).parts for root in manifest]
+    points = [parts[0] for parts in inside if len(parts) == 1]
+    frontiers = sum("frontier" in parts for parts in inside)
+    candidates = {}
+    for parts in inside:
+        if len(parts) == 2 and "frontier" not in parts:
+            candidates[parts[0]] = candidates.get(parts[0], 0) + 1
+    also = "".join(f", the {n} `{rule}` candidates" for rule, n in candidates.items())
     return (f"Published today: {len(manifest)} roots, the study points "
-            f"{', '.join(f'`{Path(r).name}`' for r in points)} with their frontier roots; "
+            f"{', '.join(f'`{name}`' for name in points)}, {frontiers} of their frontier roots{also}; "
             f"{sum(e['cells']['rows'] for e in manifest.values()):,} cells and "
             f"{sum(e['steps']['rows'] for e in manifest.values()):,} steps in {size / 1e6:.1f} MB.\n")
