@@ -215,21 +215,33 @@ def kde_window(double at, const double[::1] values, double bandwidth, double com
     return buffer[:k + 1], classes, tiny
 
 
+cdef Py_ssize_t _fill_terms(const unsigned char[::1] classes, const double[::1] exps, const double[::1] tiny,
+                            Py_ssize_t step, double[::1] out) noexcept nogil:
+    """Fill ``out`` (n,) with the KDE terms of ``kde_window``'s classes: class 0 the next of
+    ``exps`` in order, class 1 exps[-1] (the common value's), class 2 tiny[j], j advancing by
+    ``step`` per class-2 term (0: one value for all); returns the class-0 terms filled."""
+    cdef Py_ssize_t i, k = 0, j = 0, last = exps.shape[0] - 1
+    for i in range(classes.shape[0]):
+        if classes[i] == 0:
+            out[i] = exps[k]
+            k += 1
+        elif classes[i] == 1:
+            out[i] = exps[last]
+        else:
+            out[i] = tiny[j]
+            j += step
+    return k
+
+
 def kde_terms(const unsigned char[::1] classes, const double[::1] exps, double tiny):
     """(n,) the KDE terms of ``kde_window``'s classes: class 0 the next of ``exps`` in order,
     class 1 exps[-1] (the common value's), class 2 ``tiny``."""
-    cdef Py_ssize_t i, k = 0, n = classes.shape[0], last = exps.shape[0] - 1
-    out = np.empty(n)
+    cdef Py_ssize_t k, last = exps.shape[0] - 1
+    cdef double[::1] scalar = np.full(1, tiny)
+    out = np.empty(classes.shape[0])
     cdef double[::1] o = out
     with nogil:
-        for i in range(n):
-            if classes[i] == 0:
-                o[i] = exps[k]
-                k += 1
-            elif classes[i] == 1:
-                o[i] = exps[last]
-            else:
-                o[i] = tiny
+        k = _fill_terms(classes, exps, scalar, 0, o)
     if k != last:
         raise ValueError(f"kde_terms: {last} exponentials for {k} terms of class 0")
     return out
@@ -241,7 +253,7 @@ def kde_tiny_terms(double at, const double[::1] values, double bandwidth, const 
 
     Its exponents are recomputed as ``kde_window`` computed them and exponentiated
     together, by numpy's ``exp`` on one contiguous array (the fall-back path)."""
-    cdef Py_ssize_t i, k = 0, j = 0, n = values.shape[0], last = exps.shape[0] - 1
+    cdef Py_ssize_t i, j = 0, n = values.shape[0]
     cdef double z
     tiny = np.empty(n)
     cdef double[::1] t = tiny
@@ -251,19 +263,9 @@ def kde_tiny_terms(double at, const double[::1] values, double bandwidth, const 
                 z = (at - values[i]) / bandwidth
                 t[j] = z * -0.5 * z
                 j += 1
-    tiny_exps = np.exp(tiny[:j])
-    cdef const double[::1] te = tiny_exps
+    cdef const double[::1] te = np.exp(tiny[:j])
     out = np.empty(n)
     cdef double[::1] o = out
-    j = 0
     with nogil:
-        for i in range(n):
-            if classes[i] == 0:
-                o[i] = exps[k]
-                k += 1
-            elif classes[i] == 1:
-                o[i] = exps[last]
-            else:
-                o[i] = te[j]
-                j += 1
+        _fill_terms(classes, exps, te, 1, o)
     return out
