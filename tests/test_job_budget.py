@@ -77,9 +77,11 @@ def test_without_a_budget_every_root_keeps_cells_per_batch(tmp_path):
     # second stage's seeds (config/second_stage_l40.yaml) have batches of their own: 96 more
     # seeds at team_matched (2,016 cells in 21; per percentile root 1,056 in 11 or 960 in 10;
     # 4,512 in 46 at the controls root) and 75 at gp_l40 (1,575 in 16; 825 in 9 or 750 in 8;
-    # 3,525 in 36).
+    # 3,525 in 36), and at the five points of the fewest seeds: 1 at reads_values_l40 (33
+    # cells in 1), 4 at per_teammate_u and at own_run_calibration (84 in 1 each), 12 at
+    # radius_cells (252 in 3) and 26 at gp_l20 (546 in 6).
     first = 2 + 18 * 7 + 2 * 10 + 24 + 4 * (11 * 4 + 2 * 3 + 15)
-    expected = first + 21 + (11 * 11 + 2 * 10 + 46) + 16 + (11 * 9 + 2 * 8 + 36)
+    expected = first + 21 + (11 * 11 + 2 * 10 + 46) + 16 + (11 * 9 + 2 * 8 + 36) + (1 + 1 + 1 + 3 + 6)
     assert simulate_rules(snakemake(workdir(tmp_path), "--list-rules")) == expected
 
 
@@ -90,14 +92,16 @@ def test_under_the_budget_every_root_but_the_default_has_larger_batches(tmp_path
     # point (3 for the 990 of a point whose planning reads values), 1 per match candidate,
     # 1 per frontier percentile root and 5 per controls root (1,410). A second stage's
     # seeds add their own: at team_matched 7 (2,016), 4 or 3 per percentile root (1,056 or
-    # 960) and 14 (4,512); at gp_l40 5 (1,575), 3 (825 or 750) and 11 (3,525).
+    # 960) and 14 (4,512); at gp_l40 5 (1,575), 3 (825 or 750) and 11 (3,525); 1 each at
+    # reads_values_l40 (33), per_teammate_u and own_run_calibration (84) and radius_cells
+    # (252), and 2 at gp_l20 (546).
     result = snakemake(workdir(tmp_path), "--list-rules", "--config", *profile_config())
     first = 2 + 18 * 2 + 2 * 3 + 24 + 4 * (13 * 1 + 5)
-    assert simulate_rules(result) == first + 7 + (11 * 4 + 2 * 3 + 14) + 5 + (13 * 3 + 11)
+    assert simulate_rules(result) == first + 7 + (11 * 4 + 2 * 3 + 14) + 5 + (13 * 3 + 11) + (1 + 1 + 1 + 1 + 2)
 
 
 @pytest.mark.parametrize("budget, message", [
-    ("200", "200 jobs cannot hold the study and the frontier, which need at least 244"),
+    ("200", "200 jobs cannot hold the study and the frontier, which need at least 249"),
     ("0", "0 is less than the minimum of 1"),
     ("many", "'many' is not of type 'integer', 'null'"),
 ])
