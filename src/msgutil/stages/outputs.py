@@ -337,13 +337,20 @@ def environments(names: dict, tables_ci: list, claims_csvs: list, frontier_csvs:
     stage = []
     if plan_yaml:
         plan = read_yaml(plan_yaml)
-        if plan.get("frontier_widths") == "paired":
-            found = {point: frames[0] for point, frames in paired_found.items()}
-        else:
-            found = {env["point"]: env["comparisons"] for env in envs.values() if env["comparisons"] is not None}
+        found = _plan_frontier_frames(plan, paired_found, {
+            env["point"]: env["comparisons"] for env in envs.values() if env["comparisons"] is not None})
         stage = study_report.second_stage_lines(plan, second_stage.changed_verdicts(plan, {}, found), "frontier")
     write_text(out_md, environments_report.environments_markdown(envs, read_yaml(reported_yaml), max_load, stage,
                                                                  paired_found))
+
+
+def _plan_frontier_frames(plan: dict, paired_found: dict, comparisons: dict) -> dict:
+    """{point: the frame a plan's frontier verdicts are judged against}: the frontier_paired
+    frames of ``paired_found`` for a plan on paired widths, else the overlap rule's
+    ``comparisons`` (``second_stage.FRONTIER_WIDTHS``)."""
+    if plan.get("frontier_widths") == "paired":
+        return {point: frames[0] for point, frames in paired_found.items()}
+    return comparisons
 
 
 def paired_report(points: dict, max_load: float, out_md) -> None:
@@ -385,10 +392,9 @@ def findings(config: dict, reported_yaml="paper/reported.yaml") -> dict[str, dic
     }
     if plan:
         ran = read_yaml(plan)
-        judged = ({p: frames[0] for p, frames in paired_found.items()} if ran.get("frontier_widths") == "paired"
-                  else comparisons)
         results["second-stage"] = results_doc.second_stage(
-            ran, read_yaml(Path(plan).parent / "second_stage.yaml"), study_claims, judged)
+            ran, read_yaml(Path(plan).parent / "second_stage.yaml"), study_claims,
+            _plan_frontier_frames(ran, paired_found, comparisons))
     return {"README.md": {"findings": readme}, "docs/results.md": results,
             "docs/data.md": {"published": published_text(study_dir)}}
 
