@@ -368,10 +368,16 @@ def test_the_html_report_shows_its_results_with_captions(run, name, config, view
             assert file in shown
 
 
+# the rules that make a root's scene, field and calibration: none runs for a published root's
+# statistics, and only scene and field before its added seeds' cells
+CALIBRATION_RULES = {"scene", "field", "fit_gp", "calibrate", "frontier_thresholds", "frontier_control_thresholds"}
+
+
 @pytest.fixture
 def published_tiny_study(tiny_study, tmp_path):
-    """A copy of the tiny study whose default point is published and whose cell files and
-    collected tables for that point are gone; (directory, the original collected tables' bytes)."""
+    """A copy of the tiny study whose default point is published and whose cell files,
+    collected tables, scene and field for that point are gone (a fresh clone has none of
+    them); (directory, the original collected tables' bytes)."""
     cwd = tmp_path / "published"
     shutil.copytree(tiny_study, cwd, symlinks=True)
     root = cwd / STUDY_OUT / "default"
@@ -379,8 +385,8 @@ def published_tiny_study(tiny_study, tmp_path):
                              f"{STUDY_OUT}/default"], cwd=cwd, capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     original = {name: (root / "collected" / f"{name}.parquet").read_bytes() for name in ("cells", "steps")}
-    shutil.rmtree(root / "cells")
-    shutil.rmtree(root / "collected")
+    for made in ("cells", "collected", "scene", "field"):
+        shutil.rmtree(root / made)
     return cwd, original
 
 
@@ -391,6 +397,8 @@ def test_a_published_point_regenerates_without_simulating_and_adding_a_seed_simu
     before = {p: p.read_bytes() for p in (root / "stats").iterdir()}
     counts = planned_jobs(snakemake(cwd, "-n", "reanalysis", "--cores", "2", *STUDY, "--forcerun", "collect"))
     assert simulate_jobs(counts) == 0 and counts["collect"] == 1 and counts["point_statistics"] == 1
+    calibration = {p: p.read_bytes() for p in (root / "calibration").iterdir()}
+    assert not CALIBRATION_RULES & set(counts)  # the published calibration is read, not made anew
     snakemake(cwd, "reanalysis", "--cores", "2", "--quiet", *STUDY, "--forcerun", "collect")
     assert {name: (root / "collected" / f"{name}.parquet").read_bytes() for name in original} == original
     assert {p: p.read_bytes() for p in (root / "stats").iterdir()} == before
@@ -400,7 +408,10 @@ def test_a_published_point_regenerates_without_simulating_and_adding_a_seed_simu
             "estimands": []}  # the keys of msgutil plan-seeds' plans
     (cwd / "plan.yaml").write_text(yaml.safe_dump(plan))
     (cwd / "stage.yaml").write_text(yaml.safe_dump({"study": {"second_stage": {"plan": "plan.yaml"}}}))
+    counts = planned_jobs(snakemake(cwd, "-n", "study", "frontier", "--cores", "2", *STUDY, "stage.yaml"))
+    assert counts["field"] == 1 and not (CALIBRATION_RULES - {"scene", "field"}) & set(counts)
     snakemake(cwd, "study", "frontier", "--cores", "2", "--quiet", *STUDY, "stage.yaml")
+    assert {p: p.read_bytes() for p in (root / "calibration").iterdir()} == calibration
     simulated = {int(p.stem.split(".")[0].removeprefix("seed")) for p in (root / "cells").rglob("*.json")}
     assert simulated == {2}
     cells = pd.read_parquet(root / "collected" / "cells.parquet")

@@ -1,10 +1,11 @@
-"""Published per-seed data (msgutil.experiment.published): the manifest's checks name the file,
-published and simulated cells merge into the table a full collect writes, publishing records
+"""Published per-seed data (msgutil.experiment.published): the manifest's checks of the tables and
+of the calibration files name the file, published and simulated cells merge into the table a full collect writes, publishing records
 what it copied."""
 
 from __future__ import annotations
 
 import io
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -92,6 +93,9 @@ def a_published_root(tmp_path, monkeypatch):
     cells_.to_parquet(f"{root}/collected/cells.parquet", index=False)
     steps.to_parquet(f"{root}/collected/steps.parquet", index=False)
     write_json(published.provenance(published.config_hash(CONFIG), cells_), f"{root}/collected/provenance.json")
+    (tmp_path / root / "calibration").mkdir()
+    for name in ("gp.yaml", "thresholds.yaml"):
+        (tmp_path / root / "calibration" / name).write_text(f"{name}: 1\n")
     manifest = tmp_path / "results/study" / published.MANIFEST
     entry = published.publish(manifest, root)
     return manifest, root, entry
@@ -101,25 +105,35 @@ def test_publish_records_its_copies_and_the_check_accepts_them(a_published_root)
     manifest, root, entry = a_published_root
     assert entry["seeds"] == [0, 1, 2] and entry["cells"]["rows"] == len(cells(CONFIG))
     assert entry["steps"]["rows"] == 2 * len(cells(CONFIG))
+    assert sorted(entry["calibration"]) == ["calibration/gp.yaml", "calibration/thresholds.yaml"]
     assert (pd.read_parquet(published.table_path(root, "cells")).equals(pd.read_parquet(f"{root}/collected/cells.parquet")))
     assert published.published_seeds(manifest, {root: (CONFIG, None), "results/study/y": (CONFIG, None)}) == \
         ({root: [0, 1, 2]}, {})
 
 
-def test_a_missing_published_table_fails_naming_it(a_published_root):
+@pytest.mark.parametrize("name", ["published/steps.parquet", "calibration/thresholds.yaml"])
+def test_a_missing_published_file_fails_naming_it(a_published_root, name):
     manifest, root, _ = a_published_root
-    Path(published.table_path(root, "steps")).unlink()
-    with pytest.raises(published.PublishedDataError, match=r"results/study/x/published/steps.parquet: .* is missing"):
+    Path(root, name).unlink()
+    with pytest.raises(published.PublishedDataError, match=rf"results/study/x/{name}: .* is missing"):
         published.published_seeds(manifest, {root: (CONFIG, None)})
 
 
 @pytest.mark.parametrize("damage", ["truncate", "edit"])
-def test_a_truncated_or_edited_table_fails_naming_it(a_published_root, damage):
+@pytest.mark.parametrize("name", ["published/cells.parquet", "calibration/gp.yaml"])
+def test_a_truncated_or_edited_published_file_fails_naming_it(a_published_root, name, damage):
     manifest, root, _ = a_published_root
-    path = Path(published.table_path(root, "cells"))
+    path = Path(root, name)
     data = path.read_bytes()
     path.write_bytes(data[: len(data) // 2] if damage == "truncate" else data[:-9] + b"x" + data[-8:])
-    with pytest.raises(published.PublishedDataError, match=r"results/study/x/published/cells.parquet: .*truncated or edited"):
+    with pytest.raises(published.PublishedDataError, match=rf"results/study/x/{name}: .*truncated or edited"):
+        published.published_seeds(manifest, {root: (CONFIG, None)})
+
+
+def test_an_entry_without_its_calibration_fails_naming_the_root(a_published_root):
+    manifest, root, entry = a_published_root
+    write_json({root: {k: v for k, v in entry.items() if k != "calibration"}}, manifest)
+    with pytest.raises(published.PublishedDataError, match=r"entry of results/study/x records no calibration"):
         published.published_seeds(manifest, {root: (CONFIG, None)})
 
 
@@ -139,6 +153,13 @@ def test_publishing_a_root_without_a_finished_run_names_the_missing_file(tmp_pat
     monkeypatch.chdir(tmp_path)
     with pytest.raises(published.PublishedDataError, match=r"results/study/z/collected/cells.parquet: not found"):
         published.publish(tmp_path / published.MANIFEST, "results/study/z")
+
+
+def test_publishing_a_root_without_its_calibration_names_the_root(a_published_root):
+    manifest, root, _ = a_published_root
+    shutil.rmtree(Path(root, "calibration"))
+    with pytest.raises(published.PublishedDataError, match=r"results/study/x: none of its calibration files"):
+        published.publish(manifest, root)
 
 
 def test_an_unreadable_manifest_fails_naming_it(tmp_path):

@@ -1,4 +1,5 @@
-# Calibration on seeds disjoint from the evaluation seeds.
+# Calibration on seeds disjoint from the evaluation seeds; a published root's is published
+# data (paths.smk, CALIBRATED_ROOTS).
 # Stages: fit_gp, calibrate (msgutil.stages.calibration; msgutil.experiment.calibration).
 
 
@@ -10,6 +11,8 @@ rule fit_gp:
         "{root}/calibration/gp.yaml",
     log:
         "{root}/logs/fit_gp.log",
+    wildcard_constraints:
+        root=CALIBRATED_ROOTS,
     conda:
         ENV
     threads: BLAS_THREADS
@@ -30,6 +33,8 @@ rule calibrate:
         utilities="{root}/calibration/utilities.csv",
     log:
         "{root}/logs/calibrate.log",
+    wildcard_constraints:
+        root=CALIBRATED_ROOTS,
     conda:
         ENV
     threads: BLAS_THREADS

@@ -158,11 +158,14 @@ CELL_RULE_ROOTS = [RESULTS] if _default_target_only() else list(ROOTS)
 
 # {root} matches exactly the known roots (longest first, so "results/study/x" is
 # never read as root "results" plus a path).
-ROOT_PATTERN = "|".join(re.escape(r) for r in sorted(ROOTS, key=len, reverse=True))
+def alternation(roots):
+    """A wildcard constraint matching exactly the given roots (longest first); none if empty."""
+    return "|".join(re.escape(r) for r in sorted(roots, key=len, reverse=True)) or "(?!)"
+
+
+ROOT_PATTERN = alternation(ROOTS)
 # the frontier's controls roots, whose thresholds have a rule of their own
-FRONTIER_CONTROL_ROOTS = "|".join(
-    re.escape(r) for r, (_, pct, _) in sorted(FRONTIERS.items()) if pct is None
-)
+FRONTIER_CONTROLS = [r for r, (_, pct, _) in FRONTIERS.items() if pct is None]
 
 # The config keys each rule reads (dotted paths); see msgutil.config.subset.
 RULE_KEYS = {

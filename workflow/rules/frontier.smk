@@ -19,6 +19,8 @@ rule frontier_thresholds:
         "{root}/thresholds.yaml",
     log:
         "{root}/logs/frontier_thresholds.log",
+    wildcard_constraints:
+        root=CALIBRATED_ROOTS,
     conda:
         ENV
     threads: BLAS_THREADS
@@ -42,7 +44,7 @@ rule frontier_control_thresholds:
     log:
         "{root}/logs/frontier_control_thresholds.log",
     wildcard_constraints:
-        root=FRONTIER_CONTROL_ROOTS,
+        root=CALIBRATED_CONTROL_ROOTS,
     conda:
         ENV
     threads: BLAS_THREADS

@@ -116,6 +116,13 @@ if STALE_PUBLISHED:
         f"{next(iter(STALE_PUBLISHED.values()))}",
         file=sys.stderr,
     )
+# The roots whose calibration a job makes: a published root's calibration files are published
+# data (msgutil.experiment.published.CALIBRATION), read as committed, so no job refits its GP,
+# reruns its calibration runs or recomputes its frontier thresholds.
+CALIBRATED_ROOTS = alternation(root for root in ROOTS if root not in PUBLISHED)
+CALIBRATED_CONTROL_ROOTS = alternation(
+    root for root in FRONTIER_CONTROLS if root not in PUBLISHED
+)
 # each root's configuration with the seeds it simulates: all but its published ones
 SIMULATED = {
     root: unpublished(cfg, PUBLISHED[root]) if root in PUBLISHED else cfg
@@ -162,13 +169,17 @@ def batch_config(root, batch):
 def budget_other_jobs():
     """The jobs of the targets study and frontier, together, that run as cluster jobs
     besides the cell batches (the local rules, workflow/Snakefile, run where Snakemake
-    runs): for each study point and match candidate its fit_gp and calibrate; for each
-    study point its point_statistics; for each frontier point its frontier_table;
-    study_summary, and match_team where it has candidates.
+    runs): for each study point and match candidate not published its fit_gp and
+    calibrate; for each study point its point_statistics; for each frontier point its
+    frontier_table; study_summary, and match_team where it has candidates.
     """
-    own = [root for root in ROOTS if root != RESULTS and root not in FRONTIERS]
+    calibrated = [
+        root
+        for root in ROOTS
+        if root != RESULTS and root not in FRONTIERS and root not in PUBLISHED
+    ]
     return (
-        2 * len(own)
+        2 * len(calibrated)
         + len(STUDY_ROOTS)
         + len(FRONTIER_POINTS)
         + 1
@@ -314,13 +325,21 @@ def reanalysis_inputs(wildcards):
 
 def reanalysis_outputs():
     """The statistics that rest on published data alone: every published study point's
-    (point_outputs), every published frontier's (FRONTIER_FILES) and the paired report.
-    """
+    (point_outputs), every published frontier's (FRONTIER_FILES), the paired report and
+    each environment match's choice whose candidates are all published."""
     points = [root for root in STUDY_ROOTS if root in PUBLISHED]
     outputs = [out for root in points for out in point_outputs(root)] + [
         f"{root}/{name}" for root in PUBLISHED_FRONTIERS for name in FRONTIER_FILES
     ]
-    return outputs + ([PAIRED_REPORT] if PUBLISHED_FRONTIERS else [])
+    choices = [
+        choice
+        for choice, candidates in (
+            (MATCH_CHOICE, CANDIDATE_ROOTS),
+            (TEAM_CHOICE, TEAM_CANDIDATE_ROOTS),
+        )
+        if candidates and all(root in PUBLISHED for root in candidates.values())
+    ]
+    return outputs + ([PAIRED_REPORT] if PUBLISHED_FRONTIERS else []) + choices
 
 
 annotated = report  # the name `report` cannot start a line inside a function here

@@ -4,11 +4,13 @@ regenerate without simulating a cell (docs/data.md).
 A root is published when the study's manifest (``<study.dir>/published.json``) lists it with:
 the SHA-256 of its configuration as far as its cells depend on it (``config_hash``: every
 section a cell reads, without ``experiment.seeds``), the seeds its tables hold, and for each
-of ``<root>/published/cells.parquet`` and ``steps.parquet`` the row count and SHA-256. The
-pipeline then simulates only the cells of seeds the manifest does not hold and collects them
-beside the published rows (``merge``). ``check`` refuses, before any job, a listed file that is
-missing, altered or truncated, or a root whose configuration is not the one its data was made
-with. ``publish`` writes a root's tables and its manifest entry from a finished run.
+of ``<root>/published/cells.parquet`` and ``steps.parquet`` the row count and SHA-256, and the
+SHA-256 of each of its calibration files (``CALIBRATION``). The pipeline then simulates only the
+cells of seeds the manifest does not hold and collects them beside the published rows
+(``merge``); it reads a published root's calibration files as they are committed and never
+makes them anew. ``check`` refuses, before any job, a listed file that is missing, altered or
+truncated, or a root whose configuration is not the one its data was made with. ``publish``
+writes a root's tables and its manifest entry from a finished run.
 """
 
 from __future__ import annotations
@@ -26,6 +28,9 @@ from msgutil.files import atomic_path, read_json, write_json
 
 MANIFEST = "published.json"
 TABLES = ("cells", "steps")
+# What a root's cells and statistics read of its calibration (paths under the root): a study
+# point's GP fit, thresholds and calibration utilities, a frontier root's thresholds.
+CALIBRATION = ("calibration/gp.yaml", "calibration/thresholds.yaml", "calibration/utilities.csv", "thresholds.yaml")
 # The configuration sections a root's cells depend on (with its users' methods' source hashes).
 CELL_SECTIONS = ("scene", "field", "sensor", "gp", "mission", "planner", "network", "thresholds", "experiment")
 
@@ -97,15 +102,19 @@ def configuration_mismatch(manifest_path, entry: dict, root: str, config: dict, 
 
 def check(manifest_path, entry: dict, root: str) -> list[int]:
     """The seeds published for ``root`` (sorted), after checking its manifest ``entry`` against
-    its files. Raises PublishedDataError naming the file: missing, or another content (SHA-256:
-    truncated or edited)."""
-    for table in TABLES:
-        path, recorded = table_path(root, table), entry[table]
+    its files: its tables and its calibration files. Raises PublishedDataError naming the file:
+    missing, or another content (SHA-256: truncated or edited)."""
+    if "calibration" not in entry:
+        raise PublishedDataError(f"{manifest_path}: the entry of {root} records no calibration files; "
+                                 f"run `msgutil publish {root}` again")
+    recorded = {table_path(root, table): entry[table]["sha256"] for table in TABLES}
+    recorded |= {f"{root}/{name}": sha256 for name, sha256 in entry["calibration"].items()}
+    for path, sha256 in recorded.items():
         if not Path(path).exists():
             raise PublishedDataError(f"{path}: published data listed in {manifest_path} is missing")
-        if _sha256(path) != recorded["sha256"]:
+        if _sha256(path) != sha256:
             raise PublishedDataError(
-                f"{path}: its content is not the one {manifest_path} records (SHA-256 {recorded['sha256']}): "
+                f"{path}: its content is not the one {manifest_path} records (SHA-256 {sha256}): "
                 "truncated or edited")
     return sorted(int(s) for s in entry["seeds"])
 
@@ -145,13 +154,18 @@ def provenance(config_sha256: str, cells: pd.DataFrame) -> dict:
 
 def publish(manifest_path, root: str) -> dict:
     """Publish ``root``'s collected tables (``<root>/collected/``, from a finished run): copy them to
-    its published tables and record them, with the provenance its collect wrote, in the manifest;
-    returns the manifest entry. Raises PublishedDataError naming a missing collected file."""
+    its published tables and record them, with the provenance its collect wrote and the SHA-256
+    of its calibration files, in the manifest; returns the manifest entry. Raises
+    PublishedDataError naming a missing collected file, or the root's calibration if it has none."""
     collected = Path(root) / "collected"
     sources = {name: collected / f"{name}.parquet" for name in TABLES} | {"provenance": collected / "provenance.json"}
     for path in sources.values():
         if not path.exists():
             raise PublishedDataError(f"{path}: not found; run the pipeline for {root} before publishing it")
+    calibration = {name: _sha256(Path(root) / name) for name in CALIBRATION if (Path(root) / name).exists()}
+    if not calibration:
+        raise PublishedDataError(f"{root}: none of its calibration files ({', '.join(CALIBRATION)}) is there; "
+                                 "run the pipeline for it before publishing it")
     made = read_json(sources["provenance"])
     entry = {"config_sha256": made["config_sha256"], "seeds": made["seeds"]}
     for table in TABLES:
@@ -159,6 +173,7 @@ def publish(manifest_path, root: str) -> dict:
         with atomic_path(target) as tmp:
             shutil.copyfile(sources[table], tmp)
         entry[table] = {"rows": pd.read_parquet(target, columns=["seed"]).shape[0], "sha256": _sha256(target)}
+    entry["calibration"] = calibration
     manifest = read_manifest(manifest_path) | {root: entry}
     write_json(dict(sorted(manifest.items())), manifest_path)
     return entry
