@@ -114,7 +114,7 @@ study:                      # `snakemake --cores 2 study`: each point is a whole
   dir: results/study
   seeds: 30                 # evaluation seeds per point
   second_stage:             # more seeds per point from the first stage's CI widths (docs/interpretations.md)
-    plan: config/second_stage_l40.yaml  # a plan written by `msgutil plan-seeds` (null: study.seeds everywhere)
+    plan: config/second_stage_run.yaml  # a plan written by `msgutil plan-seeds` (null: study.seeds everywhere)
     cap: 150                #   the most seeds a plan gives a point
   match_team:               # point `team_matched`: GP length scale x patch scale nearest the paper's
     target_successful: 44.93        #   Always successful mean and Never median RMSE increase,

@@ -74,7 +74,7 @@ def test_without_a_budget_every_root_keeps_cells_per_batch(tmp_path):
     # (no quantile set shared) 990 in 10, each of the 24 match candidates' 20 or 30 in 1;
     # at each of the 4 frontier points, each of the 11 percentile roots up to 95 with 330
     # in 4, those of 99 and 100 with 300 in 3, and the controls root's 1,410 in 15. The
-    # second stage's seeds (config/second_stage_l40.yaml) have batches of their own: 96 more
+    # second stage's seeds (config/second_stage_run.yaml) have batches of their own: 96 more
     # seeds at team_matched (2,016 cells in 21; per percentile root 1,056 in 11 or 960 in 10;
     # 4,512 in 46 at the controls root) and 75 at gp_l40 (1,575 in 16; 825 in 9 or 750 in 8;
     # 3,525 in 36), and at the five points of the fewest seeds: 1 at reads_values_l40 (33

@@ -525,7 +525,7 @@ properties:
           plan:
             type: [string, "null"]
             minLength: 1
-            default: config/second_stage_l40.yaml
+            default: config/second_stage_run.yaml
           cap:
             type: integer
             minimum: 2
