@@ -92,7 +92,8 @@ def test_the_findings_count_as_a_hand_count_of_a_small_study():
             {"point": point, "claim": "never_rmse_largest", "reading": "median", "verdict": "direction holds"},
             {"point": point, "claim": "never_rmse_largest_mean", "reading": "mean", "verdict": "inconclusive",
              "bearing": "undecided"},
-            {"point": point, "claim": "handshake", "unit": "rmse", "margin": 5e-4, "verdict": "negligible"},
+            {"point": point, "claim": "handshake", "unit": "rmse", "margin": 5e-4, "verdict": "negligible",
+             "bearing": "contradicts"},
         ]
     text = findings._verdicts(_claims(rows)) + findings._action(_claims(rows))
     # 14 verdicts on the paper's readings (the two field-reading rows are left out), one inconclusive
@@ -101,6 +102,15 @@ def test_the_findings_count_as_a_hand_count_of_a_small_study():
     assert "Of the 14 verdicts under these readings, 3 (21.4%) are inconclusive" in text
     assert "0 [0, 0] at 2 of 2 points; its mean-RMSE change is negligible at 1 and inconclusive at 1" in text
     assert "The cut is real at 1 (52.5 to 52.5%; above 42.5% only at `a`), negligible at 1, inconclusive nowhere." in text
+    wilcoxon = {"wilcox": {"p": 0.09}}
+    assert "error: contradicted.** Its RMSE change lies within ±0.0005 (field units) at 2 points and" in \
+        findings._handshake(_claims(rows), wilcoxon)
+    lowered = [r | {"verdict": "direction holds", "bearing": "supports", "estimate": -3e-4, "ci_low": -8e-4,
+                    "ci_high": -1e-5, "n_seeds": 87}
+               if r["claim"] == "handshake" and r["point"] == "b" else r for r in rows]
+    assert ("error: only at `b`.** Its RMSE change lies within ±0.0005 (field units) at 1 points, lowers it at "
+            "`b` by 0.0003 [1e-05, 0.0008] (87 seeds) and is inconclusive at 0") in findings._handshake(
+                _claims(lowered), wilcoxon)
 
 
 def test_the_markers_are_required():

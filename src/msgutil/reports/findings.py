@@ -123,11 +123,17 @@ def _never(claims: pd.DataFrame, length_scale_m: float) -> str:
 def _handshake(claims: pd.DataFrame, wilcoxon: dict) -> str:
     rows = _claim(claims, "handshake")
     open_ = rows[rows["verdict"] == "inconclusive"]
+    lowers = rows[rows["bearing"] == "supports"]
+    where = "".join(
+        f", lowers it at `{r['point']}` by {-r['estimate']:.2g} [{-r['ci_high']:.2g}, {-r['ci_low']:.2g}] "
+        f"({r['n_seeds']:.0f} seeds)" for _, r in lowers.iterrows())
+    headline = f"only {_names(lowers)}" if len(lowers) else "contradicted"
     return (
-        "**The oracle handshake lowers the error: contradicted.** Its RMSE change lies within "
-        f"±{rows['margin'].iloc[0]:g} (field units) at {_count(rows, 'verdict', 'negligible')} points and is "
-        f"inconclusive at {len(open_)} ({int((open_['seeds_needed'] > 1000).sum())} of them would need more "
-        f"than 1,000 seeds). The paper's own Wilcoxon test at 5 seeds gives p = {wilcoxon['wilcox']['p']:.2g}.")
+        f"**The oracle handshake lowers the error: {headline}.** Its RMSE change lies within "
+        f"±{rows['margin'].iloc[0]:g} (field units) at {_count(rows, 'verdict', 'negligible')} points{where} "
+        f"and is inconclusive at {len(open_)} ({int((open_['seeds_needed'] > 1000).sum())} of them would need "
+        f"more than 1,000 seeds). The paper's own Wilcoxon test at 5 seeds gives p = "
+        f"{wilcoxon['wilcox']['p']:.2g}.")
 
 
 def _controls(comparisons: dict[str, pd.DataFrame]) -> str:
