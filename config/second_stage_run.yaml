@@ -1,7 +1,7 @@
 # The second stage of seeds, written by `msgutil plan-seeds` from the first stage's CI widths
 # under results/study (docs/interpretations.md, "Second stage of seeds" and "The plan on paired
 # widths"); it runs where study.second_stage.plan names this file.
-# Only at team_matched, gp_l40, reads_values_l40, per_teammate_u, own_run_calibration, radius_cells, gp_l20; every other point keeps study.seeds.
+# Only at team_matched, gp_l40, reads_values_l40, per_teammate_u, own_run_calibration, radius_cells, gp_l20, gp_zero_mean, default; every other point keeps study.seeds.
 rule: 'fewest seeds at which the 95% CI would be narrower than its margin: a claim''s
   CI, an equal-load comparison''s paired CI of the mean difference over the common
   loads'
@@ -9,14 +9,17 @@ cap: 150
 first_stage_seeds: 30
 frontier_widths: paired
 points:
+  default: 87
   per_teammate_u: 34
   own_run_calibration: 34
   radius_cells: 42
   gp_l20: 56
   gp_l40: 105
+  gp_zero_mean: 80
   reads_values_l40: 31
   team_matched: 126
 frontier:
+  default: 87
   team_matched: 126
   gp_l40: 105
 kept:
@@ -27,6 +30,254 @@ kept:
     gp_l40: 53
     team_matched: 57
 estimands:
+- point: default
+  kind: claim
+  estimand: action_load
+  width: 3.75
+  margin: 10.0
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: action_successful
+  width: 2.6342
+  margin: 10.0
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: action_rmse
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: action_rmse_mean
+  width: 0.3918
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: action_rmse_field
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: action_rmse_field_mean
+  width: 0.0953
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: reward_tradeoff_load
+  width: 6.25
+  margin: 10.0
+  seeds: 30
+  first_stage_verdict: contradicted
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: reward_tradeoff_rmse
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: reward_tradeoff_rmse_mean
+  width: 0.0112
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: reward_tradeoff_rmse_field
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: reward_tradeoff_rmse_field_mean
+  width: 0.3692
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: ego_tradeoff_load
+  width: 6.25
+  margin: 10.0
+  seeds: 30
+  first_stage_verdict: contradicted
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: ego_tradeoff_rmse
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: ego_tradeoff_rmse_mean
+  width: 0.404
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: ego_tradeoff_rmse_field
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: ego_tradeoff_rmse_field_mean
+  width: 0.28869999999999996
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: ego_tradeoff_below_reward
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: ego_tradeoff_below_reward_mean
+  width: 0.0112
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: ego_tradeoff_below_reward_field
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: ego_tradeoff_below_reward_field_mean
+  width: 0.3692
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: never_rmse
+  width: 6.2474
+  margin: 1.84
+  seeds: 346
+  first_stage_verdict: direction holds
+  within_cap: false
+- point: default
+  kind: claim
+  estimand: never_rmse_mean
+  width: 8.4191
+  margin: 1.84
+  seeds: 629
+  first_stage_verdict: direction holds
+  within_cap: false
+- point: default
+  kind: claim
+  estimand: never_rmse_field
+  width: 1.9434
+  margin: 1.84
+  seeds: 34
+  first_stage_verdict: direction holds
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: never_rmse_field_mean
+  width: 1.7616
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: direction holds
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: never_rmse_largest
+  width: 6.2474
+  margin: 1.84
+  seeds: 346
+  first_stage_verdict: direction holds
+  within_cap: false
+- point: default
+  kind: claim
+  estimand: never_rmse_largest_mean
+  width: 8.4876
+  margin: 1.84
+  seeds: 639
+  first_stage_verdict: direction holds
+  within_cap: false
+- point: default
+  kind: claim
+  estimand: never_rmse_largest_field
+  width: 1.9434
+  margin: 1.84
+  seeds: 34
+  first_stage_verdict: direction holds
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: never_rmse_largest_field_mean
+  width: 1.7146000000000001
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: direction holds
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: handshake
+  width: 1.71e-05
+  margin: 0.0005
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: successful_trend
+  width: 0.007157000000000004
+  margin: 0.01
+  seeds: 30
+  first_stage_verdict: direction holds
+  within_cap: true
+- point: default
+  kind: claim
+  estimand: attempted_trend
+  width: 0.006011000000000001
+  margin: 0.01
+  seeds: 30
+  first_stage_verdict: direction holds
+  within_cap: true
 - point: per_teammate_u
   kind: claim
   estimand: action_load
@@ -1267,6 +1518,254 @@ estimands:
   seeds: 30
   first_stage_verdict: negligible
   within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: action_load
+  width: 0.0
+  margin: 10.0
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: action_successful
+  width: 0.0
+  margin: 10.0
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: action_rmse
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: action_rmse_mean
+  width: 0.14679999999999999
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: action_rmse_field
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: action_rmse_field_mean
+  width: 0.09029999999999999
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: reward_tradeoff_load
+  width: 2.5
+  margin: 10.0
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: reward_tradeoff_rmse
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: reward_tradeoff_rmse_mean
+  width: 0.2607
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: reward_tradeoff_rmse_field
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: reward_tradeoff_rmse_field_mean
+  width: 0.3091
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: ego_tradeoff_load
+  width: 2.5
+  margin: 10.0
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: ego_tradeoff_rmse
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: ego_tradeoff_rmse_mean
+  width: 0.25620000000000004
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: ego_tradeoff_rmse_field
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: ego_tradeoff_rmse_field_mean
+  width: 0.33799999999999997
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: ego_tradeoff_below_reward
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: ego_tradeoff_below_reward_mean
+  width: 0.2651
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: ego_tradeoff_below_reward_field
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: ego_tradeoff_below_reward_field_mean
+  width: 0.3091
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: never_rmse
+  width: 6.2424
+  margin: 1.84
+  seeds: 346
+  first_stage_verdict: direction holds
+  within_cap: false
+- point: gp_zero_mean
+  kind: claim
+  estimand: never_rmse_mean
+  width: 6.677900000000001
+  margin: 1.84
+  seeds: 396
+  first_stage_verdict: direction holds
+  within_cap: false
+- point: gp_zero_mean
+  kind: claim
+  estimand: never_rmse_field
+  width: 2.9965
+  margin: 1.84
+  seeds: 80
+  first_stage_verdict: direction holds
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: never_rmse_field_mean
+  width: 1.8348999999999998
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: direction holds
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: never_rmse_largest
+  width: 6.2424
+  margin: 1.84
+  seeds: 346
+  first_stage_verdict: direction holds
+  within_cap: false
+- point: gp_zero_mean
+  kind: claim
+  estimand: never_rmse_largest_mean
+  width: 6.727799999999999
+  margin: 1.84
+  seeds: 402
+  first_stage_verdict: direction holds
+  within_cap: false
+- point: gp_zero_mean
+  kind: claim
+  estimand: never_rmse_largest_field
+  width: 2.9965
+  margin: 1.84
+  seeds: 80
+  first_stage_verdict: direction holds
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: never_rmse_largest_field_mean
+  width: 1.9000000000000004
+  margin: 1.84
+  seeds: 32
+  first_stage_verdict: direction holds
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: handshake
+  width: 0.000171239
+  margin: 0.0005
+  seeds: 30
+  first_stage_verdict: negligible
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: successful_trend
+  width: 0.0066860000000000044
+  margin: 0.01
+  seeds: 30
+  first_stage_verdict: direction holds
+  within_cap: true
+- point: gp_zero_mean
+  kind: claim
+  estimand: attempted_trend
+  width: 0.005066000000000001
+  margin: 0.01
+  seeds: 30
+  first_stage_verdict: direction holds
+  within_cap: true
 - point: reads_values_l40
   kind: claim
   estimand: action_load
@@ -1763,6 +2262,198 @@ estimands:
   seeds: 30
   first_stage_verdict: negligible
   within_cap: true
+- point: default
+  kind: frontier
+  estimand: action_vs_distance_rmse_change_pct
+  width: 0.0
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: action_vs_random_rmse_change_pct
+  width: 0.065
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: ego_reward_vs_distance_rmse_change_pct
+  width: 0.761
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: ego_reward_vs_random_rmse_change_pct
+  width: 0.79
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: reward_vs_distance_rmse_change_pct
+  width: 0.0689
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: reward_vs_random_rmse_change_pct
+  width: 0.2404
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: action_vs_distance_rmse_mean_change_pct
+  width: 0.8266
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: action_vs_random_rmse_mean_change_pct
+  width: 6.248900000000001
+  margin: 1.84
+  seeds: 347
+  first_stage_verdict: undecided
+  within_cap: false
+- point: default
+  kind: frontier
+  estimand: ego_reward_vs_distance_rmse_mean_change_pct
+  width: 2.1525
+  margin: 1.84
+  seeds: 42
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: ego_reward_vs_random_rmse_mean_change_pct
+  width: 4.4788
+  margin: 1.84
+  seeds: 178
+  first_stage_verdict: undecided
+  within_cap: false
+- point: default
+  kind: frontier
+  estimand: reward_vs_distance_rmse_mean_change_pct
+  width: 3.1324
+  margin: 1.84
+  seeds: 87
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: reward_vs_random_rmse_mean_change_pct
+  width: 4.166399999999999
+  margin: 1.84
+  seeds: 154
+  first_stage_verdict: undecided
+  within_cap: false
+- point: default
+  kind: frontier
+  estimand: action_vs_distance_field_rmse_change_pct
+  width: 0.0042
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: action_vs_random_field_rmse_change_pct
+  width: 0.49509999999999993
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: ego_reward_vs_distance_field_rmse_change_pct
+  width: 0.7787
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: ego_reward_vs_random_field_rmse_change_pct
+  width: 0.5319
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: reward_vs_distance_field_rmse_change_pct
+  width: 0.3357
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: reward_vs_random_field_rmse_change_pct
+  width: 0.5682999999999999
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: action_vs_distance_field_rmse_mean_change_pct
+  width: 0.1828
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: action_vs_random_field_rmse_mean_change_pct
+  width: 1.0068
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: ego_reward_vs_distance_field_rmse_mean_change_pct
+  width: 0.6249
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: ego_reward_vs_random_field_rmse_mean_change_pct
+  width: 0.7802
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: reward_vs_distance_field_rmse_mean_change_pct
+  width: 0.7827000000000001
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
+- point: default
+  kind: frontier
+  estimand: reward_vs_random_field_rmse_mean_change_pct
+  width: 0.8505
+  margin: 1.84
+  seeds: 30
+  first_stage_verdict: equivalent
+  within_cap: true
 - point: team_matched
   kind: frontier
   estimand: action_vs_distance_rmse_change_pct
@@ -2155,8 +2846,9 @@ selected_points:
 - own_run_calibration
 - radius_cells
 - gp_l20
+- gp_zero_mean
+- default
 pending:
-  default: 87
   lake_mask: 140
   patch_5m: 119
   patch_20m: 144
@@ -2165,6 +2857,5 @@ pending:
   per_set_thresholds: 111
   fixed_thresholds: 148
   gp_l10: 118
-  gp_zero_mean: 80
   reads_values: 125
   matched: 144
