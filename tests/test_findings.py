@@ -3,6 +3,7 @@ drift by hand."""
 
 import io
 import math
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -40,8 +41,8 @@ def test_a_mutated_number_fails_the_check(at_root, tmp_path):
     assert cli.main(check) == 0
     readme = tmp_path / "README.md"
     text = readme.read_text()
-    assert "62 (15.5%)" in text  # the inconclusive count, as the committed claims give it
-    readme.write_text(text.replace("62 (15.5%)", "60 (15%)"))
+    said = re.search(r"under these readings, (\d+) \(", text)  # the inconclusive count the claims give
+    readme.write_text(text.replace(said.group(0), f"under these readings, {int(said.group(1)) + 1} ("))
     assert cli.main(check) == 1
     assert cli.main(["findings", "--root", str(tmp_path)]) == 0  # rewriting restores it
     assert readme.read_text() == text
@@ -106,10 +107,10 @@ def test_the_findings_count_as_a_hand_count_of_a_small_study():
     assert "error: contradicted.** Its RMSE change lies within ±0.0005 (field units) at 2 points and" in \
         findings._handshake(_claims(rows), wilcoxon)
     lowered = [r | {"verdict": "direction holds", "bearing": "supports", "estimate": -3e-4, "ci_low": -8e-4,
-                    "ci_high": -1e-5, "n_seeds": 87}
+                    "ci_high": -1e-5, "n_seeds": 87, "p_holm": 0.126}
                if r["claim"] == "handshake" and r["point"] == "b" else r for r in rows]
     assert ("error: only at `b`.** Its RMSE change lies within ±0.0005 (field units) at 1 points, lowers it at "
-            "`b` by 0.0003 [1e-05, 0.0008] (87 seeds) and is inconclusive at 0") in findings._handshake(
+            "`b` by 0.0003 [1e-05, 0.0008] (87 seeds; Holm-adjusted p = 0.13) and is inconclusive at 0") in findings._handshake(
                 _claims(lowered), wilcoxon)
 
 

@@ -126,7 +126,7 @@ def _handshake(claims: pd.DataFrame, wilcoxon: dict) -> str:
     lowers = rows[rows["bearing"] == "supports"]
     where = "".join(
         f", lowers it at `{r['point']}` by {-r['estimate']:.2g} [{-r['ci_high']:.2g}, {-r['ci_low']:.2g}] "
-        f"({r['n_seeds']:.0f} seeds)" for _, r in lowers.iterrows())
+        f"({r['n_seeds']:.0f} seeds; Holm-adjusted p = {r['p_holm']:.2g})" for _, r in lowers.iterrows())
     headline = f"only {_names(lowers)}" if len(lowers) else "contradicted"
     return (
         f"**The oracle handshake lowers the error: {headline}.** Its RMSE change lies within "
