@@ -74,14 +74,26 @@ def test_without_a_budget_every_root_keeps_cells_per_batch(tmp_path):
     # (no quantile set shared) 990 in 10, each of the 24 match candidates' 20 or 30 in 1;
     # at each of the 4 frontier points, each of the 11 percentile roots up to 95 with 330
     # in 4, those of 99 and 100 with 300 in 3, and the controls root's 1,410 in 15. The
-    # second stage's seeds (config/second_stage_run.yaml) have batches of their own: 96 more
-    # seeds at team_matched (2,016 cells in 21; per percentile root 1,056 in 11 or 960 in 10;
-    # 4,512 in 46 at the controls root) and 75 at gp_l40 (1,575 in 16; 825 in 9 or 750 in 8;
-    # 3,525 in 36), and at the five points of the fewest seeds: 1 at reads_values_l40 (33
-    # cells in 1), 4 at per_teammate_u and at own_run_calibration (84 in 1 each), 12 at
-    # radius_cells (252 in 3) and 26 at gp_l20 (546 in 6).
+    # second stage's seeds (config/second_stage_run.yaml) have batches of their own, 21
+    # simulated cells per seed at a study point (33 where planning reads values), 11 at a
+    # frontier percentile root (10 at 99 and 100) and 47 at a controls root. At the four
+    # frontier points: 96 more seeds at team_matched (2,016 cells in 21; per percentile root
+    # 1,056 in 11 or 960 in 10; 4,512 in 46 at the controls root), 75 at gp_l40 (1,575 in 16;
+    # 825 in 9 or 750 in 8; 3,525 in 36), 57 at default (1,197 in 12; 627 in 7 or 570 in 6;
+    # 2,679 in 27) and 74 at jasper_reservoir (1,554 in 16; 814 in 9 or 740 in 8; 3,478 in
+    # 35). At the other points: 1 at reads_values_l40 (33 cells in 1), 4 at per_teammate_u
+    # and at own_run_calibration (84 in 1 each), 12 at radius_cells (252 in 3), 26 at gp_l20
+    # (546 in 6), 50 at gp_zero_mean (1,050 in 11), 81 at per_set_thresholds (1,701 in 18),
+    # 88 at gp_l10 (1,848 in 19), 89 at patch_5m (1,869 in 19), 95 at reads_values (3,135 in
+    # 32), 109 at patch_40m (2,289 in 23), 110 at lake_mask (2,310 in 24), 114 at patch_20m
+    # and at matched (2,394 in 24 each) and 118 at fixed_thresholds (2,478 in 25).
     first = 2 + 18 * 7 + 2 * 10 + 24 + 4 * (11 * 4 + 2 * 3 + 15)
-    expected = first + 21 + (11 * 11 + 2 * 10 + 46) + 16 + (11 * 9 + 2 * 8 + 36) + (1 + 1 + 1 + 3 + 6)
+    frontiers = (
+        21 + (11 * 11 + 2 * 10 + 46) + 16 + (11 * 9 + 2 * 8 + 36)
+        + 12 + (11 * 7 + 2 * 6 + 27) + 16 + (11 * 9 + 2 * 8 + 35)
+    )
+    others = 1 + 1 + 1 + 3 + 6 + 11 + 18 + 19 + 19 + 32 + 23 + 24 + 24 + 24 + 25
+    expected = first + frontiers + others
     assert simulate_rules(snakemake(workdir(tmp_path), "--list-rules")) == expected
 
 
