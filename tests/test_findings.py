@@ -184,3 +184,21 @@ def test_the_paired_findings_count_the_committed_paired_verdicts(at_root):
     assert f"published per-seed data (`gp_l40`; {n_points - 1} not yet) the 3 comparisons" in text
     assert "are 1 better, 1 equivalent, 1 undecided (the overlap rule leaves 2 open)" in text
     assert "At `gp_l40` points decided below Always (fewer messages, lower error): Distance-only" in text
+
+
+def test_the_second_stage_sentence_counts_what_is_still_pending():
+    """The seeds the whole plan would still add, or that it has run, with a point whose plan
+    asks for no more than the first stage's seeds never counted as pending."""
+    claims = pd.DataFrame({"point": ["a", "a"], "claim": ["c", "d"], "verdict": ["negligible", "inconclusive"]})
+    whole = {"first_stage_seeds": 30, "cap": 150, "points": {"a": 40, "b": 30, "c": 90, "d": 60}}
+    ran = {"points": {"a": 40}, "estimands": [
+        {"point": "a", "kind": "claim", "estimand": "c", "first_stage_verdict": "inconclusive"},
+        {"point": "a", "kind": "claim", "estimand": "d", "first_stage_verdict": "inconclusive"}]}
+    text = results_doc.second_stage(ran, whole, claims, {})
+    assert text.startswith("The plan that ran gives `a` 40 seeds (first stage 30, cap 150); 1 claim verdicts")
+    assert "The whole plan would add 90 seeds over the other 2 points (60 to 90 each)." in text
+    ran["points"] |= {"c": 90, "d": 60}
+    assert "The whole plan has run; it gives `b` no more than the first stage's seeds." in \
+        results_doc.second_stage(ran, whole, claims, {})
+    ran["points"]["b"] = 30
+    assert results_doc.second_stage(ran, whole, claims, {}).endswith("between the stages. The whole plan has run.\n")

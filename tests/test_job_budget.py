@@ -100,20 +100,24 @@ def test_without_a_budget_every_root_keeps_cells_per_batch(tmp_path):
 @pytest.mark.slow
 def test_under_the_budget_every_root_but_the_default_has_larger_batches(tmp_path):
     # The default replication keeps its 2; every other root's batches hold up to the
-    # smallest common size that fits (330 to 352 simulated cells): at 30 seeds 2 per study
-    # point (3 for the 990 of a point whose planning reads values), 1 per match candidate,
-    # 1 per frontier percentile root and 5 per controls root (1,410). A second stage's
-    # seeds add their own: at team_matched 7 (2,016), 4 or 3 per percentile root (1,056 or
-    # 960) and 14 (4,512); at gp_l40 5 (1,575), 3 (825 or 750) and 11 (3,525); 1 each at
-    # reads_values_l40 (33), per_teammate_u and own_run_calibration (84) and radius_cells
-    # (252), and 2 at gp_l20 (546).
+    # smallest common size that fits, 630 simulated cells: at 30 seeds 1 per study point
+    # (2 for the 990 of a point whose planning reads values), 1 per match candidate, 1 per
+    # frontier percentile root and 3 per controls root (1,410). A second stage's seeds add
+    # their own (the cells of test_without_a_budget_every_root_keeps_cells_per_batch): at
+    # team_matched 4, 2 per percentile root and 8 at the controls root; at gp_l40 3, 2 and
+    # 6; at default 2, 1 and 5; at jasper_reservoir 3, 2 and 6; 1 each at reads_values_l40,
+    # per_teammate_u, own_run_calibration, radius_cells and gp_l20, 2 at gp_zero_mean, 3 at
+    # per_set_thresholds, gp_l10 and patch_5m, 5 at reads_values and 4 at patch_40m,
+    # lake_mask, patch_20m, matched and fixed_thresholds.
     result = snakemake(workdir(tmp_path), "--list-rules", "--config", *profile_config())
-    first = 2 + 18 * 2 + 2 * 3 + 24 + 4 * (13 * 1 + 5)
-    assert simulate_rules(result) == first + 7 + (11 * 4 + 2 * 3 + 14) + 5 + (13 * 3 + 11) + (1 + 1 + 1 + 1 + 2)
+    first = 2 + 18 * 1 + 2 * 2 + 24 + 4 * (13 * 1 + 3)
+    frontiers = (4 + 13 * 2 + 8) + (3 + 13 * 2 + 6) + (2 + 13 * 1 + 5) + (3 + 13 * 2 + 6)
+    others = 1 + 1 + 1 + 1 + 1 + 2 + 3 + 3 + 3 + 5 + 4 + 4 + 4 + 4 + 4
+    assert simulate_rules(result) == first + frontiers + others
 
 
 @pytest.mark.parametrize("budget, message", [
-    ("200", "200 jobs cannot hold the study and the frontier, which need at least 249"),
+    ("200", "200 jobs cannot hold the study and the frontier, which need at least 289"),
     ("0", "0 is less than the minimum of 1"),
     ("many", "'many' is not of type 'integer', 'null'"),
 ])

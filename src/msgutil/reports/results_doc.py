@@ -121,10 +121,17 @@ def second_stage(plan_ran: dict, plan_whole: dict, claims: pd.DataFrame,
     changed = changed_verdicts(plan_ran, by_point, {p: f for p, f in comparisons.items() if p in plan_ran["points"]})
     kinds = pd.Series([c["kind"] for c in changed], dtype=object).value_counts()
     ran = ", ".join(f"`{p}` {n}" for p, n in plan_ran["points"].items())
-    others = {p: n for p, n in plan_whole["points"].items() if p not in plan_ran["points"]}
     first = plan_whole["first_stage_seeds"]
+    others = {p: n for p, n in plan_whole["points"].items() if p not in plan_ran["points"]}
+    pending = {p: n for p, n in others.items() if n > first}
+    if pending:
+        rest = (f"The whole plan would add {sum(n - first for n in pending.values()):,} seeds over the other "
+                f"{len(pending)} points ({min(pending.values())} to {max(pending.values())} each).")
+    else:
+        rest = "The whole plan has run" + (
+            f"; it gives {', '.join(f'`{p}`' for p in others)} no more than the first stage's seeds" if others else "")
+        rest += "."
     return (
         f"The plan that ran gives {ran} seeds (first stage {first}, cap {plan_whole['cap']}); "
         f"{kinds.get('claim', 0)} claim verdicts and {kinds.get('frontier', 0)} equal-load verdicts changed "
-        f"between the stages. The whole plan would add {sum(n - first for n in others.values()):,} seeds over "
-        f"the other {len(others)} points ({min(others.values())} to {max(others.values())} each).\n")
+        f"between the stages. {rest}\n")
