@@ -1,6 +1,6 @@
-"""Published per-seed data (msgutil.experiment.published): the manifest's checks of the tables and
-of the calibration files name the file, published and simulated cells merge into the table a full collect writes, publishing records
-what it copied."""
+"""Published per-seed data (msgutil.experiment.published): the manifest's checks of the tables
+and of the calibration files name the file, published and simulated cells merge into the table
+a full collect writes, publishing records what it copied."""
 
 from __future__ import annotations
 

@@ -156,13 +156,16 @@ def _default_target_only():
 # run's time; their rules, when generated, are the same as before.
 CELL_RULE_ROOTS = [RESULTS] if _default_target_only() else list(ROOTS)
 
-# {root} matches exactly the known roots (longest first, so "results/study/x" is
-# never read as root "results" plus a path).
+
 def alternation(roots):
     """A wildcard constraint matching exactly the given roots (longest first); none if empty."""
-    return "|".join(re.escape(r) for r in sorted(roots, key=len, reverse=True)) or "(?!)"
+    return (
+        "|".join(re.escape(r) for r in sorted(roots, key=len, reverse=True)) or "(?!)"
+    )
 
 
+# {root} matches exactly the known roots (longest first, so "results/study/x" is
+# never read as root "results" plus a path).
 ROOT_PATTERN = alternation(ROOTS)
 # the frontier's controls roots, whose thresholds have a rule of their own
 FRONTIER_CONTROLS = [r for r, (_, pct, _) in FRONTIERS.items() if pct is None]

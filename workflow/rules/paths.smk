@@ -119,10 +119,9 @@ if STALE_PUBLISHED:
 # The roots whose calibration a job makes: a published root's calibration files are published
 # data (msgutil.experiment.published.CALIBRATION), read as committed, so no job refits its GP,
 # reruns its calibration runs or recomputes its frontier thresholds.
-CALIBRATED_ROOTS = alternation(root for root in ROOTS if root not in PUBLISHED)
-CALIBRATED_CONTROL_ROOTS = alternation(
-    root for root in FRONTIER_CONTROLS if root not in PUBLISHED
-)
+CALIBRATED = [root for root in ROOTS if root not in PUBLISHED]
+CALIBRATED_ROOTS = alternation(CALIBRATED)
+CALIBRATED_CONTROL_ROOTS = alternation(set(FRONTIER_CONTROLS) & set(CALIBRATED))
 # each root's configuration with the seeds it simulates: all but its published ones
 SIMULATED = {
     root: unpublished(cfg, PUBLISHED[root]) if root in PUBLISHED else cfg
@@ -174,9 +173,7 @@ def budget_other_jobs():
     frontier_table; study_summary, and match_team where it has candidates.
     """
     calibrated = [
-        root
-        for root in ROOTS
-        if root != RESULTS and root not in FRONTIERS and root not in PUBLISHED
+        root for root in CALIBRATED if root != RESULTS and root not in FRONTIERS
     ]
     return (
         2 * len(calibrated)

@@ -127,10 +127,11 @@ def second_stage(plan_ran: dict, plan_whole: dict, claims: pd.DataFrame,
     if pending:
         rest = (f"The whole plan would add {sum(n - first for n in pending.values()):,} seeds over the other "
                 f"{len(pending)} points ({min(pending.values())} to {max(pending.values())} each).")
+    elif others:
+        named = ", ".join(f"`{p}`" for p in others)
+        rest = f"The whole plan has run; it gives {named} no more than the first stage's seeds."
     else:
-        rest = "The whole plan has run" + (
-            f"; it gives {', '.join(f'`{p}`' for p in others)} no more than the first stage's seeds" if others else "")
-        rest += "."
+        rest = "The whole plan has run."
     return (
         f"The plan that ran gives {ran} seeds (first stage {first}, cap {plan_whole['cap']}); "
         f"{kinds.get('claim', 0)} claim verdicts and {kinds.get('frontier', 0)} equal-load verdicts changed "
