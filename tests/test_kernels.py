@@ -13,7 +13,7 @@ from scipy.linalg import LinAlgError, solve_triangular
 from scipy.linalg.lapack import dpotrf, dtrtrs
 
 from conftest import kde_exponents
-from msgutil.sim import kernels
+from msgutil.sim import gp, kernels
 from msgutil.sim.gp import Hyper, Lattice, LatticeGP
 
 
@@ -282,6 +282,110 @@ def test_forward_points_rejects_points_that_do_not_fit():
         kernels.forward_points(blocks, s2_ky, kx, rows_x, cols_x, rows, cols, np.zeros((2, 2)))
 
 
+def _extend_factor_numpy(cross, k_new, noise_var, y, mean, white):
+    """The block row of ``LatticeGP.extend_parts`` as numpy and scipy's LAPACK wrappers computed it."""
+    corner, info = dpotrf(k_new + noise_var * np.eye(len(y)) - cross.T @ cross, lower=1, clean=1)
+    if info > 0:
+        raise LinAlgError(f"{info}-th leading minor of the array is not positive definite")
+    tail, info = dtrtrs(corner, y - mean - cross.T @ white, lower=1)
+    assert info == 0
+    return np.ascontiguousarray(cross.T), corner, tail
+
+
+def _extension(rng, n, m, noise_var=0.01):
+    """(cross (n, m), k_new (m, m)) of an SPD covariance of n old and m new points, whitened by
+    the old points' factor, as ``extend_parts`` hands them over."""
+    a = rng.normal(size=(n + m, n + m))
+    cov = a @ a.T / (n + m) + 0.1 * np.eye(n + m)
+    chol, info = dpotrf(cov[:n, :n] + noise_var * np.eye(n), lower=1, clean=1)
+    assert info == 0
+    cross = np.ascontiguousarray(solve_triangular(chol, cov[:n, n:], lower=True)) if n else np.zeros((0, m))
+    return cross, np.ascontiguousarray(cov[n:, n:])
+
+
+def _check_extend_factor(seed, n, m):
+    rng = np.random.default_rng(seed)
+    cross, k_new = _extension(rng, n, m)
+    y, white, mean = rng.normal(size=m), rng.normal(size=n), float(rng.normal())
+    got = kernels.extend_factor(cross, k_new, 0.01, y, mean, white)
+    for part, oracle in zip(got, _extend_factor_numpy(cross, k_new, 0.01, y, mean, white)):
+        assert _same_bits(part, oracle)
+    lower, corner, tail = got
+    assert corner.flags.f_contiguous and lower.flags.c_contiguous
+    np.testing.assert_allclose(corner @ corner.T, k_new + 0.01 * np.eye(m) - cross.T @ cross, rtol=1e-10, atol=1e-12)
+    np.testing.assert_allclose(corner @ tail, y - mean - cross.T @ white, rtol=1e-10, atol=1e-10)
+
+
+@given(st.integers(0, 2**32 - 1), st.integers(0, 60), st.integers(1, 30))
+@settings(max_examples=60, deadline=None)
+def test_extend_factor_equals_the_numpy_steps_and_factors_the_update(seed, n, m):
+    _check_extend_factor(seed, n, m)
+
+
+@pytest.mark.parametrize(
+    ("n", "m"),
+    [
+        (800, 25),  # the simulator's shapes: a 25-point footprint on a model of 800 points
+        (75, 100),  # four footprints in one block (a robot's messages of a round)
+        (0, 25),  # the first data of a model: no product at all
+        (1, 25),  # one old point: numpy's plain loop, not a BLAS call
+        (40, 1),  # one new point: numpy's dot
+        (2, 2),  # the smallest shape numpy hands to dsyrk and dgemv
+    ],
+)
+def test_extend_factor_equals_the_numpy_steps_on_fixed_shapes(n, m):
+    """Each branch of the products (BLAS, or numpy where its matmul calls none)."""
+    _check_extend_factor(n * 1000 + m, n, m)
+
+
+def test_extend_factor_reports_a_covariance_that_is_not_positive_definite():
+    rng = np.random.default_rng(3)
+    cross, k_new = _extension(rng, 4, 3)
+    with pytest.raises(LinAlgError, match="leading minor of the array is not positive definite"):
+        kernels.extend_factor(cross, -k_new, 0.01, np.zeros(3), 0.0, np.zeros(4))
+    with pytest.raises(ValueError, match="does not fit cross 4 x 3"):
+        kernels.extend_factor(cross, k_new, 0.01, np.zeros(2), 0.0, np.zeros(4))
+
+
+def _back_numpy(blocks, rhs):
+    """The block back substitution L^-T rhs as numpy and scipy's LAPACK wrapper computed it."""
+    out = np.empty(len(rhs))
+    pending = np.zeros(len(rhs))
+    for lower, corner in reversed(blocks):
+        start, stop = lower.shape[1], lower.shape[1] + len(corner)
+        x, info = dtrtrs(corner, rhs[start:stop] - pending[start:stop], lower=1, trans=1)
+        assert info == 0
+        out[start:stop] = x
+        pending[:start] += lower.T @ out[start:stop]
+    return out
+
+
+@given(st.integers(0, 2**32 - 1), st.lists(st.integers(1, 30), min_size=1, max_size=6))
+@settings(max_examples=40, deadline=None)
+def test_back_substitute_equals_the_numpy_substitution_and_solves_the_system(seed, sizes):
+    rng = np.random.default_rng(seed)
+    chol, blocks = _blocks(rng, sizes)
+    rhs = rng.normal(size=sum(sizes))
+    got = kernels.back_substitute(blocks, rhs)
+    assert _same_bits(got, _back_numpy(blocks, rhs))
+    np.testing.assert_allclose(got, solve_triangular(chol, rhs, lower=True, trans="T"), rtol=1e-10, atol=1e-12)
+
+
+@pytest.mark.parametrize("sizes", [[25] * 8, [1, 4, 1, 3], [2, 1], [1], [5]])
+def test_back_substitute_equals_the_numpy_substitution_on_fixed_shapes(sizes):
+    """The dgemv, and numpy's dot (a block below one row) and plain loop (a one-row block)."""
+    rng = np.random.default_rng(sum(sizes))
+    _, blocks = _blocks(rng, sizes)
+    rhs = rng.normal(size=sum(sizes))
+    assert _same_bits(kernels.back_substitute(blocks, rhs), _back_numpy(blocks, rhs))
+
+
+def test_back_substitute_rejects_blocks_that_do_not_fit():
+    _, blocks = _blocks(np.random.default_rng(5), [3, 2])
+    with pytest.raises(ValueError, match="do not fit the factor"):
+        kernels.back_substitute(blocks, np.zeros(4))
+
+
 def _variances_numpy(v, prior):
     return prior - np.einsum("ij,ij->j", v, v)
 
@@ -345,4 +449,6 @@ def test_a_mission_is_bit_for_bit_the_one_the_numpy_steps_give(monkeypatch, meth
     compiled = run()
     monkeypatch.setattr(LatticeGP, "_forward", _numpy_forward)
     monkeypatch.setattr(LatticeGP, "variances", _numpy_variances)
+    monkeypatch.setattr(gp, "extend_factor", _extend_factor_numpy)
+    monkeypatch.setattr(gp, "back_substitute", _back_numpy)
     assert run() == compiled

@@ -19,10 +19,10 @@ from functools import cached_property
 
 import numpy as np
 from scipy.linalg import LinAlgError
-from scipy.linalg.lapack import dpotrf, dtrtrs
+from scipy.linalg.lapack import dtrtrs
 from scipy.sparse.linalg import LinearOperator, cg
 
-from msgutil.sim.kernels import forward_points, gather_kernel, variances
+from msgutil.sim.kernels import back_substitute, extend_factor, forward_points, gather_kernel, variances
 
 # Relative residual at which the pooled model's conjugate-gradient solve stops.
 POOLED_CG_RTOL = 1e-14
@@ -95,17 +95,6 @@ def _solve_lower(corner: np.ndarray, b: np.ndarray, trans: int = 0) -> np.ndarra
     if info:
         raise LinAlgError(f"singular matrix: resolution failed at diagonal {info - 1}")
     return x
-
-
-def _cholesky_lower(a: np.ndarray) -> np.ndarray:
-    """(m, m) lower Cholesky factor of a (m, m): the LAPACK potrf call of
-    scipy.linalg.cholesky(a, lower=True, check_finite=False), without its per-call checks."""
-    factor, info = dpotrf(a, lower=1, clean=1)
-    if info > 0:
-        raise LinAlgError(f"{info}-th leading minor of the array is not positive definite")
-    if info < 0:
-        raise ValueError(f'LAPACK reported an illegal value in {-info}-th argument on entry to "POTRF".')
-    return factor
 
 
 def _rbf_1d(a: np.ndarray, b: np.ndarray, length_scale: float) -> np.ndarray:
@@ -242,26 +231,25 @@ class LatticeGP:
         lat, hyp = self.lattice, self.lattice.hyper
         parts = [(np.asarray(r), np.asarray(c), np.asarray(v, dtype=float)) for r, c, v in parts]
         rows, cols, y = (np.concatenate(column) for column in zip(*parts))
-        k_new = lat.kernel(rows, cols, rows, cols) + hyp.noise_var * np.eye(len(y))
+        k_new = lat.kernel(rows, cols, rows, cols)
         solved = self.whitened_sets([(r, c) for r, c, _ in parts])
         # (n, m) = L^-1 K(X, new), C-contiguous as np.hstack makes it (which would copy even one part)
         cross = solved[0] if len(solved) == 1 and solved[0].flags.c_contiguous else np.hstack(solved)
         try:
-            corner = _cholesky_lower(k_new - cross.T @ cross)
+            lower, corner, tail = extend_factor(cross, k_new, hyp.noise_var, y, hyp.mean, self.white)
         except LinAlgError as err:
             raise NumericalError(
                 f"GP: the covariance of {len(y)} new observations given {self.n} is not positive "
                 f"definite ({err}; length scale {hyp.length_scale_m:g} m, signal variance "
                 f"{hyp.signal_var:g}, noise variance {hyp.noise_var:g})"
             ) from None
-        resid = y - hyp.mean - cross.T @ self.white
         return type(self)(
             lat,
             np.concatenate([self.rows, rows]),
             np.concatenate([self.cols, cols]),
             np.concatenate([self.y, y]),
-            self.blocks + ((np.ascontiguousarray(cross.T), corner),),
-            np.concatenate([self.white, _solve_lower(corner, resid)]),
+            self.blocks + ((lower, corner),),
+            np.concatenate([self.white, tail]),
             ancestors=((self._whitened,) + self._ancestor_whitened)[:ANCESTOR_MEMOS],
         )
 
@@ -271,14 +259,8 @@ class LatticeGP:
         return self.lattice.hyper.mean
 
     def _back(self, rhs: np.ndarray) -> np.ndarray:
-        """(n,) L^-T rhs for rhs (n,), by block back substitution."""
-        out = np.empty(self.n)
-        pending = np.zeros(self.n)  # sum over later blocks c of L[c, :]^T out_c
-        for lower, corner in reversed(self.blocks):
-            start, stop = lower.shape[1], lower.shape[1] + len(corner)
-            out[start:stop] = _solve_lower(corner, rhs[start:stop] - pending[start:stop], trans=1)
-            pending[:start] += lower.T @ out[start:stop]
-        return out
+        """(n,) L^-T rhs for rhs (n,), by block back substitution (``kernels.back_substitute``)."""
+        return back_substitute(self.blocks, rhs)
 
     @cached_property
     def alpha(self) -> np.ndarray:

@@ -11,6 +11,11 @@ order, without Python's cost per call:
   (as scipy.linalg.lapack.dtrtrs calls it), both through scipy's Cython interface;
 - ``forward_points``: the gather of K(X, P) and ``forward_blocks`` in one call, continued
   from an ancestor's rows where they are known;
+- ``extend_factor``: the block row that conditioning on m new points adds to the Cholesky
+  factor and to L^-1 (y - mean): the products ``cross.T @ cross`` and ``cross.T @ white`` by
+  the BLAS dsyrk and dgemv numpy's matmul calls for them, dpotrf and dtrtrs as scipy's
+  wrappers call them;
+- ``back_substitute``: block back substitution L^-T b, each block one dtrtrs and one dgemv;
 - ``variances``: s^2 - sum_i v[i, j]^2 per column, the sum in numpy's einsum order;
 - ``kde_window``, ``kde_terms``, ``kde_tiny_terms``: the windowed KDE of
   ``msgutil.sim.objective._kernel_sum``, its exponents -0.5 z z with z = (at - v) / h.
@@ -20,8 +25,8 @@ are intp. The module is built by ``pip install`` (setup.py); nothing falls back 
 Python path when it is missing.
 """
 
-from scipy.linalg.cython_blas cimport dgemm
-from scipy.linalg.cython_lapack cimport dtrtrs
+from scipy.linalg.cython_blas cimport dgemm, dgemv, dsyrk
+from scipy.linalg.cython_lapack cimport dpotrf, dtrtrs
 
 import numpy as np
 from scipy.linalg import LinAlgError
@@ -146,6 +151,121 @@ def forward_points(blocks, const double[:, ::1] s2_ky, const double[:, ::1] kx,
     rhs = gather_kernel(s2_ky, kx, rows_x[done:], cols_x[done:], rows, cols)
     forward_blocks(blocks, rhs, out, done)
     return out
+
+
+def extend_factor(const double[:, ::1] cross, const double[:, ::1] k_new, double noise_var,
+                  const double[::1] y, double mean, const double[::1] white):
+    """(lower (m, n), corner (m, m), tail (m,)): the block row that m new observations add.
+
+    cross: (n, m) L^-1 K(X, new); k_new: (m, m) K(new, new); y: (m,) the new values; white:
+    (n,) L^-1 (y_X - mean). lower = cross.T (C-contiguous); corner: the lower Cholesky factor
+    of k_new + noise_var I - cross.T @ cross (Fortran-contiguous, zero above the diagonal);
+    tail = corner^-1 ((y - mean) - cross.T @ white). The numpy steps it replaces, in their
+    order: ``k_new + noise_var * np.eye(m)``, the product, the difference, scipy's
+    ``dpotrf(a, lower=1, clean=1)``, ``y - mean - cross.T @ white`` and ``dtrtrs(corner, b,
+    lower=1)``. The products are numpy's matmul's BLAS calls, made through scipy's BLAS: a
+    dsyrk of the upper triangle (row-major, the lower one column-major) mirrored below it,
+    and a dgemv; where numpy's matmul calls neither (n < 2 or m < 2: a dot or a plain loop)
+    numpy computes them. A factorisation that fails raises LinAlgError with the message of
+    scipy.linalg.cholesky.
+    """
+    cdef Py_ssize_t n = cross.shape[0], m = cross.shape[1], i, j
+    cdef int n_m = <int>m, n_n = <int>n, info = 0, inc = 1
+    cdef double one = 1.0, zero = 0.0
+    cdef char no = b'N', low = b'L'
+    if k_new.shape[0] != m or k_new.shape[1] != m or y.shape[0] != m or white.shape[0] != n:
+        raise ValueError(f"extend_factor: k_new {k_new.shape[0]} x {k_new.shape[1]}, y ({y.shape[0]},) or "
+                         f"white ({white.shape[0]},) does not fit cross {n} x {m}")
+    lower_out = np.empty((m, n))
+    corner_out = np.empty((m, m), order="F")
+    tail_out = np.empty(m)
+    cdef double[:, ::1] lower = lower_out
+    cdef double[::1, :] corner = corner_out
+    cdef double[::1] tail = tail_out
+    cdef double[:, ::1] square
+    cdef double[::1] product
+    cdef bint by_numpy = n < 2 or m < 2
+    if by_numpy:
+        square = np.asarray(cross).T @ np.asarray(cross)
+        product = np.asarray(cross).T @ np.asarray(white)
+    else:
+        square = np.zeros((m, m))
+        product = np.zeros(m)
+    with nogil:
+        if not by_numpy:  # column-major: square = cross.T cross (lower triangle), product = cross.T white
+            dsyrk(&low, &no, &n_m, &n_n, &one, &cross[0, 0], &n_m, &zero, &square[0, 0], &n_m)
+            for i in range(m):  # numpy's copy of its upper (row-major) triangle below the diagonal
+                for j in range(i + 1, m):
+                    square[j, i] = square[i, j]
+            dgemv(&no, &n_m, &n_n, &one, &cross[0, 0], &n_m, &white[0], &inc, &zero, &product[0], &inc)
+        for i in range(m):
+            for j in range(m):
+                corner[i, j] = (k_new[i, j] + noise_var * (1.0 if i == j else 0.0)) - square[i, j]
+        if m:
+            dpotrf(&low, &n_m, &corner[0, 0], &n_m, &info)
+        if info == 0:
+            for j in range(m):  # clean=1: zero above the diagonal
+                for i in range(j):
+                    corner[i, j] = 0.0
+            for i in range(m):
+                tail[i] = (y[i] - mean) - product[i]
+            if m:
+                dtrtrs(&low, &no, &no, &n_m, &inc, &corner[0, 0], &n_m, &tail[0], &n_m, &info)
+            for i in range(m):
+                for j in range(n):
+                    lower[i, j] = cross[j, i]
+    if info > 0:
+        raise LinAlgError(f"{info}-th leading minor of the array is not positive definite")
+    if info < 0:
+        raise ValueError(f'LAPACK reported an illegal value in {-info}-th argument on entry to "POTRF".')
+    return lower_out, corner_out, tail_out
+
+
+def back_substitute(blocks, const double[::1] rhs):
+    """(n,) L^-T rhs for rhs (n,), by block back substitution over the block rows ``blocks``
+    (as ``forward_blocks`` takes them), last block first.
+
+    The numpy steps it replaces, per block: b = rhs[s:t] - pending[s:t]; x =
+    ``dtrtrs(corner, b, lower=1, trans=1)``; pending[:s] += lower.T @ x, the product by the
+    dgemv numpy's matmul calls (by numpy itself where it calls none: a one-row block, or s = 1).
+    """
+    cdef Py_ssize_t n = rhs.shape[0], start, stop, size, i
+    cdef const double[:, ::1] lower
+    cdef const double[::1, :] corner
+    cdef const double[::1] vector_product
+    cdef int n_b, n_k, info = 0, inc = 1
+    cdef double one = 1.0, zero = 0.0
+    cdef char no = b'N', low = b'L', tr = b'T'
+    cdef bint by_numpy
+    out_array = np.empty(n)
+    cdef double[::1] out = out_array, pending = np.zeros(n)
+    largest = max((len(c) for _, c in blocks), default=0)
+    cdef double[::1] solve = np.empty(largest), product = np.empty(n)
+    for block in reversed(blocks):
+        lower, corner = block
+        start, size = lower.shape[1], corner.shape[0]
+        stop = start + size
+        if corner.shape[1] != size or lower.shape[0] != size or stop > n:
+            raise ValueError("back_substitute: a block's shapes do not fit the factor")
+        n_b, n_k = <int>size, <int>start
+        with nogil:
+            for i in range(size):
+                solve[i] = rhs[start + i] - pending[start + i]
+            dtrtrs(&low, &tr, &no, &n_b, &inc, &corner[0, 0], &n_b, &solve[0], &n_b, &info)
+        if info:
+            raise LinAlgError(f"singular matrix: resolution failed at diagonal {info - 1}")
+        out[start:stop] = solve[:size]
+        if start == 0:
+            continue
+        by_numpy = size == 1 or start == 1
+        if by_numpy:
+            vector_product = block[0].T @ out_array[start:stop]
+        with nogil:
+            if not by_numpy:  # column-major: product = lower.T out[start:stop]
+                dgemv(&no, &n_k, &n_b, &one, &lower[0, 0], &n_k, &out[start], &inc, &zero, &product[0], &inc)
+            for i in range(start):
+                pending[i] = pending[i] + (vector_product[i] if by_numpy else product[i])
+    return out_array
 
 
 def variances(v, double prior):
