@@ -203,6 +203,40 @@ def test_kde_window_exponents_equal_numpys_four_operations(seed, n, bandwidth, b
     assert _same_bits(exps, np.r_[w[classes == 0], common])
 
 
+def _terms_numpy(classes, exps, tiny):
+    """The array of KDE terms ``kde_sum`` adds: class 0 the exponentials in order, 1 the last, 2 ``tiny``."""
+    terms = np.where(classes == 1, exps[-1], tiny)
+    terms[classes == 0] = exps[:-1]
+    return terms
+
+
+@given(st.integers(0, 2**32 - 1), st.integers(0, 20000), st.floats(0.0, 1.0), st.floats(0.0, 1.0),
+       st.sampled_from([0.0, 1e-34, 7.0]))
+@settings(max_examples=80, deadline=None)
+def test_kde_sum_equals_numpys_sum_of_the_terms(seed, n, share_common, share_tiny, tiny):
+    """Any mix of the three classes and any length, across the pairwise sum's block of 128 and its
+    halvings: the sum has the bits of numpy's sum over the array of terms."""
+    rng = np.random.default_rng(seed)
+    classes = np.where(rng.random(n) < share_common, 1, np.where(rng.random(n) < share_tiny, 2, 0)).astype(np.uint8)
+    exps = rng.exponential(size=int((classes == 0).sum()) + 1) * rng.choice([1e-30, 1e-3, 1.0, 1e3], size=1)
+    assert _same_bits(np.float64(kernels.kde_sum(classes, exps, tiny)), _terms_numpy(classes, exps, tiny).sum())
+
+
+@pytest.mark.parametrize("n", [0, 1, 7, 8, 9, 127, 128, 129, 136, 255, 256, 257, 15625])
+def test_kde_sum_equals_numpys_sum_at_the_block_edges(n):
+    rng = np.random.default_rng(n)
+    classes = rng.integers(0, 3, n).astype(np.uint8)
+    exps = rng.exponential(size=int((classes == 0).sum()) + 1)
+    assert _same_bits(np.float64(kernels.kde_sum(classes, exps, 1e-34)), _terms_numpy(classes, exps, 1e-34).sum())
+
+
+def test_kde_sum_rejects_exponentials_that_do_not_fit_the_classes():
+    with pytest.raises(ValueError, match="2 exponentials for 1 terms of class 0"):
+        kernels.kde_sum(np.array([0, 1], dtype=np.uint8), np.ones(3), 0.0)
+    with pytest.raises(ValueError, match="no exponential of the common value"):
+        kernels.kde_sum(np.array([1], dtype=np.uint8), np.ones(0), 0.0)
+
+
 def _gather_numpy(lattice, ra, ca, rb, cb):
     """K(a, b) = s^2 Ky[ra, rb] * Kx[ca, cb] by two takes and a product (the gather's oracle)."""
     return (lattice.hyper.signal_var * lattice.Ky).take(rb, 1).take(ra, 0) * lattice.Kx.take(cb, 1).take(ca, 0)

@@ -377,8 +377,7 @@ def test_kde_window_classes_and_terms():
     w = kde_exponents(0.2, values, 0.1)
     assert_array_equal(exps, np.r_[w[[1, 4, 5]], w[0]])
     e = np.exp(exps)
-    terms = kernels.kde_terms(classes, e, 7.0)
-    assert_array_equal(terms, np.r_[e[3], e[0], e[3], 7.0, e[1], e[2]])
+    assert_array_equal(kernels.kde_sum(classes, e, 7.0), np.r_[e[3], e[0], e[3], 7.0, e[1], e[2]].sum())  # NaN
     full = kernels.kde_tiny_terms(0.2, values, 0.1, classes, e)
     assert_array_equal(full, np.exp(w))
 

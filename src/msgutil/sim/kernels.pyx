@@ -17,8 +17,9 @@ order, without Python's cost per call:
   wrappers call them;
 - ``back_substitute``: block back substitution L^-T b, each block one dtrtrs and one dgemv;
 - ``variances``: s^2 - sum_i v[i, j]^2 per column, the sum in numpy's einsum order;
-- ``kde_window``, ``kde_terms``, ``kde_tiny_terms``: the windowed KDE of
-  ``msgutil.sim.objective._kernel_sum``, its exponents -0.5 z z with z = (at - v) / h.
+- ``kde_window``, ``kde_sum``, ``kde_tiny_terms``: the windowed KDE of
+  ``msgutil.sim.objective._kernel_sum``, its exponents -0.5 z z with z = (at - v) / h, and
+  the sum of its terms in the order of numpy's pairwise sum.
 
 Arrays are float64 and C-contiguous unless a docstring says otherwise; index arrays
 are intp. The module is built by ``pip install`` (setup.py); nothing falls back to a
@@ -335,11 +336,10 @@ def kde_window(double at, const double[::1] values, double bandwidth, double com
     return buffer[:k + 1], classes, tiny
 
 
-cdef Py_ssize_t _fill_terms(const unsigned char[::1] classes, const double[::1] exps, const double[::1] tiny,
-                            Py_ssize_t step, double[::1] out) noexcept nogil:
+cdef void _fill_terms(const unsigned char[::1] classes, const double[::1] exps, const double[::1] tiny,
+                      double[::1] out) noexcept nogil:
     """Fill ``out`` (n,) with the KDE terms of ``kde_window``'s classes: class 0 the next of
-    ``exps`` in order, class 1 exps[-1] (the common value's), class 2 tiny[j], j advancing by
-    ``step`` per class-2 term (0: one value for all); returns the class-0 terms filled."""
+    ``exps`` in order, class 1 exps[-1] (the common value's), class 2 the next of ``tiny``."""
     cdef Py_ssize_t i, k = 0, j = 0, last = exps.shape[0] - 1
     for i in range(classes.shape[0]):
         if classes[i] == 0:
@@ -349,27 +349,72 @@ cdef Py_ssize_t _fill_terms(const unsigned char[::1] classes, const double[::1] 
             out[i] = exps[last]
         else:
             out[i] = tiny[j]
-            j += step
-    return k
+            j += 1
 
 
-def kde_terms(const unsigned char[::1] classes, const double[::1] exps, double tiny):
-    """(n,) the KDE terms of ``kde_window``'s classes: class 0 the next of ``exps`` in order,
-    class 1 exps[-1] (the common value's), class 2 ``tiny``."""
-    cdef Py_ssize_t k, last = exps.shape[0] - 1
-    cdef double[::1] scalar = np.full(1, tiny)
-    out = np.empty(classes.shape[0])
-    cdef double[::1] o = out
+# numpy's pairwise summation (``DOUBLE_pairwise_sum``): blocks of at most PAIRWISE_BLOCK
+# terms summed by eight accumulators, longer runs split in two at a multiple of eight.
+DEF PAIRWISE_BLOCK = 128
+
+
+cdef inline double _term(unsigned char cls, const double* exps, Py_ssize_t last, double tiny,
+                         Py_ssize_t* k) noexcept nogil:
+    """The next KDE term of ``kde_window``'s classes (``kde_sum``); k: the class-0 terms taken so far."""
+    if cls == 0:
+        k[0] += 1
+        return exps[k[0] - 1]
+    return exps[last] if cls == 1 else tiny
+
+
+cdef double _pairwise_terms(const unsigned char* classes, Py_ssize_t n, const double* exps, Py_ssize_t last,
+                            double tiny, Py_ssize_t* k) noexcept nogil:
+    """numpy's pairwise sum of the next n terms (``_term``), in its order of additions."""
+    cdef double r[8]
+    cdef double res
+    cdef Py_ssize_t i, j, n2
+    if n < 8:
+        res = -0.0
+        for i in range(n):
+            res += _term(classes[i], exps, last, tiny, k)
+        return res
+    if n <= PAIRWISE_BLOCK:
+        for j in range(8):
+            r[j] = _term(classes[j], exps, last, tiny, k)
+        i = 8
+        while i < n - n % 8:
+            for j in range(8):
+                r[j] += _term(classes[i + j], exps, last, tiny, k)
+            i += 8
+        res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]))
+        while i < n:
+            res += _term(classes[i], exps, last, tiny, k)
+            i += 1
+        return res
+    n2 = n // 2
+    n2 -= n2 % 8
+    res = _pairwise_terms(classes, n2, exps, last, tiny, k)  # the left half takes its terms first
+    return res + _pairwise_terms(classes + n2, n - n2, exps, last, tiny, k)
+
+
+def kde_sum(const unsigned char[::1] classes, const double[::1] exps, double tiny):
+    """The sum of the KDE terms of ``kde_window``'s classes (n,): class 0 the next of ``exps``
+    in order, class 1 exps[-1] (the common value's), class 2 ``tiny``; bit for bit
+    ``terms.sum()`` of the array of those terms, numpy's pairwise sum (from 0, over the whole
+    array at once), without making the array."""
+    cdef Py_ssize_t k = 0, last = exps.shape[0] - 1, n = classes.shape[0]
+    cdef double total
+    if last < 0:
+        raise ValueError("kde_sum: no exponential of the common value")
     with nogil:
-        k = _fill_terms(classes, exps, scalar, 0, o)
+        total = 0.0 + (_pairwise_terms(&classes[0], n, &exps[0], last, tiny, &k) if n else 0.0)
     if k != last:
-        raise ValueError(f"kde_terms: {last} exponentials for {k} terms of class 0")
-    return out
+        raise ValueError(f"kde_sum: {last} exponentials for {k} terms of class 0")
+    return total
 
 
 def kde_tiny_terms(double at, const double[::1] values, double bandwidth, const unsigned char[::1] classes,
                    const double[::1] exps):
-    """(n,) every KDE term in full: ``kde_terms`` with each class-2 term's own exponential.
+    """(n,) every KDE term in full: those of ``kde_sum``, each class-2 term its own exponential.
 
     Its exponents are recomputed as ``kde_window`` computed them and exponentiated
     together, by numpy's ``exp`` on one contiguous array (the fall-back path)."""
@@ -387,5 +432,5 @@ def kde_tiny_terms(double at, const double[::1] values, double bandwidth, const 
     out = np.empty(n)
     cdef double[::1] o = out
     with nogil:
-        _fill_terms(classes, exps, te, 1, o)
+        _fill_terms(classes, exps, te, o)
     return out

@@ -18,7 +18,7 @@ import weakref
 import numpy as np
 
 from msgutil.sim.gp import LatticeGP, NumericalError
-from msgutil.sim.kernels import kde_terms, kde_tiny_terms, kde_window
+from msgutil.sim.kernels import kde_sum, kde_tiny_terms, kde_window
 
 INV_SQRT_2PI = 1.0 / np.sqrt(2.0 * np.pi)
 # exp(w) is below the smallest normal double (np.finfo(float).tiny = 2.2251e-308) for
@@ -120,9 +120,9 @@ def _kernel_sum(at: float, values: np.ndarray, bandwidth: float, common: float =
     exps, classes, tiny = kde_window(at, values, bandwidth, common, KDE_WINDOW_BELOW)
     np.exp(exps, out=exps)
     if not tiny:
-        return kde_terms(classes, exps, 0.0).sum()
-    lower = kde_terms(classes, exps, 0.0).sum()
-    if lower == kde_terms(classes, exps, TINY_TERM_BOUND).sum():
+        return kde_sum(classes, exps, 0.0)
+    lower = kde_sum(classes, exps, 0.0)
+    if lower == kde_sum(classes, exps, TINY_TERM_BOUND):
         return lower
     return kde_tiny_terms(at, values, bandwidth, classes, exps).sum()  # the bounds differ (or the sum is NaN)
 
