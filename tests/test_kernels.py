@@ -13,7 +13,7 @@ from scipy.linalg import LinAlgError, solve_triangular
 from scipy.linalg.lapack import dpotrf, dtrtrs
 
 from conftest import kde_exponents
-from msgutil.sim import gp, kernels
+from msgutil.sim import gp, kernels, objective
 from msgutil.sim.gp import Hyper, Lattice, LatticeGP
 
 
@@ -372,13 +372,15 @@ def test_extend_factor_equals_the_numpy_steps_on_fixed_shapes(n, m):
     _check_extend_factor(n * 1000 + m, n, m)
 
 
-def test_extend_factor_reports_a_covariance_that_is_not_positive_definite():
+def test_extend_factor_rejects_what_it_cannot_factor_or_fit():
     rng = np.random.default_rng(3)
     cross, k_new = _extension(rng, 4, 3)
     with pytest.raises(LinAlgError, match="leading minor of the array is not positive definite"):
         kernels.extend_factor(cross, -k_new, 0.01, np.zeros(3), 0.0, np.zeros(4))
     with pytest.raises(ValueError, match="does not fit cross 4 x 3"):
         kernels.extend_factor(cross, k_new, 0.01, np.zeros(2), 0.0, np.zeros(4))
+    with pytest.raises(ValueError, match="no new observations"):
+        kernels.extend_factor(np.zeros((4, 0)), np.zeros((0, 0)), 0.01, np.zeros(0), 0.0, np.zeros(4))
 
 
 def _back_numpy(blocks, rhs):
@@ -485,4 +487,5 @@ def test_a_mission_is_bit_for_bit_the_one_the_numpy_steps_give(monkeypatch, meth
     monkeypatch.setattr(LatticeGP, "variances", _numpy_variances)
     monkeypatch.setattr(gp, "extend_factor", _extend_factor_numpy)
     monkeypatch.setattr(gp, "back_substitute", _back_numpy)
+    monkeypatch.setattr(objective, "kde_sum", lambda classes, exps, tiny: _terms_numpy(classes, exps, tiny).sum())
     assert run() == compiled

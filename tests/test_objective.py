@@ -377,7 +377,9 @@ def test_kde_window_classes_and_terms():
     w = kde_exponents(0.2, values, 0.1)
     assert_array_equal(exps, np.r_[w[[1, 4, 5]], w[0]])
     e = np.exp(exps)
-    assert_array_equal(kernels.kde_sum(classes, e, 7.0), np.r_[e[3], e[0], e[3], 7.0, e[1], e[2]].sum())  # NaN
+    assert np.isnan(kernels.kde_sum(classes, e, 7.0))  # the NaN value's term
+    finite = np.r_[e[0], 0.125, e[2:]]  # the NaN term replaced: each term's place shows in the sum
+    assert kernels.kde_sum(classes, finite, 7.0) == np.r_[finite[3], finite[0], finite[3], 7.0, 0.125, finite[2]].sum()
     full = kernels.kde_tiny_terms(0.2, values, 0.1, classes, e)
     assert_array_equal(full, np.exp(w))
 

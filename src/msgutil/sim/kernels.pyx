@@ -15,7 +15,8 @@ order, without Python's cost per call:
   factor and to L^-1 (y - mean): the products ``cross.T @ cross`` and ``cross.T @ white`` by
   the BLAS dsyrk and dgemv numpy's matmul calls for them, dpotrf and dtrtrs as scipy's
   wrappers call them;
-- ``back_substitute``: block back substitution L^-T b, each block one dtrtrs and one dgemv;
+- ``back_substitute``: block back substitution L^-T b, per block a dtrtrs and, above the
+  first block, the product numpy's matmul makes (a dgemv, or numpy's own where it calls none);
 - ``variances``: s^2 - sum_i v[i, j]^2 per column, the sum in numpy's einsum order;
 - ``kde_window``, ``kde_sum``, ``kde_tiny_terms``: the windowed KDE of
   ``msgutil.sim.objective._kernel_sum``, its exponents -0.5 z z with z = (at - v) / h, and
@@ -167,16 +168,19 @@ def extend_factor(const double[:, ::1] cross, const double[:, ::1] k_new, double
     lower=1)``. The products are numpy's matmul's BLAS calls, made through scipy's BLAS: a
     dsyrk of the upper triangle (row-major, the lower one column-major) mirrored below it,
     and a dgemv; where numpy's matmul calls neither (n < 2 or m < 2: a dot or a plain loop)
-    numpy computes them. A factorisation that fails raises LinAlgError with the message of
-    scipy.linalg.cholesky.
+    numpy computes them. m must be at least 1. A factorisation that fails raises LinAlgError
+    with the message of scipy.linalg.cholesky, a failed solve with that of
+    ``msgutil.sim.gp._solve_lower``.
     """
     cdef Py_ssize_t n = cross.shape[0], m = cross.shape[1], i, j
-    cdef int n_m = <int>m, n_n = <int>n, info = 0, inc = 1
+    cdef int n_m = <int>m, n_n = <int>n, info = 0, solve_info = 0, inc = 1
     cdef double one = 1.0, zero = 0.0
     cdef char no = b'N', low = b'L'
     if k_new.shape[0] != m or k_new.shape[1] != m or y.shape[0] != m or white.shape[0] != n:
         raise ValueError(f"extend_factor: k_new {k_new.shape[0]} x {k_new.shape[1]}, y ({y.shape[0]},) or "
                          f"white ({white.shape[0]},) does not fit cross {n} x {m}")
+    if m == 0:
+        raise ValueError("extend_factor: no new observations")
     lower_out = np.empty((m, n))
     corner_out = np.empty((m, m), order="F")
     tail_out = np.empty(m)
@@ -202,16 +206,14 @@ def extend_factor(const double[:, ::1] cross, const double[:, ::1] k_new, double
         for i in range(m):
             for j in range(m):
                 corner[i, j] = (k_new[i, j] + noise_var * (1.0 if i == j else 0.0)) - square[i, j]
-        if m:
-            dpotrf(&low, &n_m, &corner[0, 0], &n_m, &info)
+        dpotrf(&low, &n_m, &corner[0, 0], &n_m, &info)
         if info == 0:
             for j in range(m):  # clean=1: zero above the diagonal
                 for i in range(j):
                     corner[i, j] = 0.0
             for i in range(m):
                 tail[i] = (y[i] - mean) - product[i]
-            if m:
-                dtrtrs(&low, &no, &no, &n_m, &inc, &corner[0, 0], &n_m, &tail[0], &n_m, &info)
+            dtrtrs(&low, &no, &no, &n_m, &inc, &corner[0, 0], &n_m, &tail[0], &n_m, &solve_info)
             for i in range(m):
                 for j in range(n):
                     lower[i, j] = cross[j, i]
@@ -219,6 +221,8 @@ def extend_factor(const double[:, ::1] cross, const double[:, ::1] k_new, double
         raise LinAlgError(f"{info}-th leading minor of the array is not positive definite")
     if info < 0:
         raise ValueError(f'LAPACK reported an illegal value in {-info}-th argument on entry to "POTRF".')
+    if solve_info:
+        raise LinAlgError(f"singular matrix: resolution failed at diagonal {solve_info - 1}")
     return lower_out, corner_out, tail_out
 
 
