@@ -61,6 +61,13 @@ def gather_kernel(const double[:, ::1] s2_ky, const double[:, ::1] kx,
     return out
 
 
+cdef _check_solved(int info):
+    """Raise LinAlgError, with the message of scipy.linalg.solve_triangular, where dtrtrs
+    reported a zero on the diagonal (info > 0)."""
+    if info:
+        raise LinAlgError(f"singular matrix: resolution failed at diagonal {info - 1}")
+
+
 cdef _check_indices(const Py_ssize_t[::1] index, Py_ssize_t size, str what):
     cdef Py_ssize_t i
     for i in range(index.shape[0]):
@@ -127,8 +134,7 @@ def forward_blocks(blocks, rhs, out, Py_ssize_t done):
                 for i in range(size):
                     for j in range(m):
                         o[start + i, j] = solve[i + j * size]
-        if info:
-            raise LinAlgError(f"singular matrix: resolution failed at diagonal {info - 1}")
+        _check_solved(info)
 
 
 def forward_points(blocks, const double[:, ::1] s2_ky, const double[:, ::1] kx,
@@ -169,8 +175,7 @@ def extend_factor(const double[:, ::1] cross, const double[:, ::1] k_new, double
     dsyrk of the upper triangle (row-major, the lower one column-major) mirrored below it,
     and a dgemv; where numpy's matmul calls neither (n < 2 or m < 2: a dot or a plain loop)
     numpy computes them. m must be at least 1. A factorisation that fails raises LinAlgError
-    with the message of scipy.linalg.cholesky, a failed solve with that of
-    ``msgutil.sim.gp._solve_lower``.
+    with the message of scipy.linalg.cholesky, a failed solve ``_check_solved``'s.
     """
     cdef Py_ssize_t n = cross.shape[0], m = cross.shape[1], i, j
     cdef int n_m = <int>m, n_n = <int>n, info = 0, solve_info = 0, inc = 1
@@ -221,8 +226,7 @@ def extend_factor(const double[:, ::1] cross, const double[:, ::1] k_new, double
         raise LinAlgError(f"{info}-th leading minor of the array is not positive definite")
     if info < 0:
         raise ValueError(f'LAPACK reported an illegal value in {-info}-th argument on entry to "POTRF".')
-    if solve_info:
-        raise LinAlgError(f"singular matrix: resolution failed at diagonal {solve_info - 1}")
+    _check_solved(solve_info)
     return lower_out, corner_out, tail_out
 
 
@@ -257,8 +261,7 @@ def back_substitute(blocks, const double[::1] rhs):
             for i in range(size):
                 solve[i] = rhs[start + i] - pending[start + i]
             dtrtrs(&low, &tr, &no, &n_b, &inc, &corner[0, 0], &n_b, &solve[0], &n_b, &info)
-        if info:
-            raise LinAlgError(f"singular matrix: resolution failed at diagonal {info - 1}")
+        _check_solved(info)
         out[start:stop] = solve[:size]
         if start == 0:
             continue
@@ -340,34 +343,32 @@ def kde_window(double at, const double[::1] values, double bandwidth, double com
     return buffer[:k + 1], classes, tiny
 
 
+cdef inline double _term(unsigned char cls, const double* exps, Py_ssize_t last, double tiny,
+                         Py_ssize_t* k) noexcept nogil:
+    """The next KDE term of ``kde_window``'s classes: class 0 the next of ``exps`` in order
+    (k: how many are taken), class 1 exps[last] (the common value's), class 2 ``tiny``."""
+    if cls == 0:
+        k[0] += 1
+        return exps[k[0] - 1]
+    return exps[last] if cls == 1 else tiny
+
+
 cdef void _fill_terms(const unsigned char[::1] classes, const double[::1] exps, const double[::1] tiny,
                       double[::1] out) noexcept nogil:
-    """Fill ``out`` (n,) with the KDE terms of ``kde_window``'s classes: class 0 the next of
-    ``exps`` in order, class 1 exps[-1] (the common value's), class 2 the next of ``tiny``."""
+    """Fill ``out`` (n,) with the KDE terms of ``kde_window``'s classes, as ``_term`` gives
+    them, except that class 2 takes the next of ``tiny``."""
     cdef Py_ssize_t i, k = 0, j = 0, last = exps.shape[0] - 1
     for i in range(classes.shape[0]):
-        if classes[i] == 0:
-            out[i] = exps[k]
-            k += 1
-        elif classes[i] == 1:
-            out[i] = exps[last]
-        else:
+        if classes[i] == 2:
             out[i] = tiny[j]
             j += 1
+        else:
+            out[i] = _term(classes[i], &exps[0], last, 0.0, &k)
 
 
 # numpy's pairwise summation (``DOUBLE_pairwise_sum``): blocks of at most PAIRWISE_BLOCK
 # terms summed by eight accumulators, longer runs split in two at a multiple of eight.
 DEF PAIRWISE_BLOCK = 128
-
-
-cdef inline double _term(unsigned char cls, const double* exps, Py_ssize_t last, double tiny,
-                         Py_ssize_t* k) noexcept nogil:
-    """The next KDE term of ``kde_window``'s classes (``kde_sum``); k: the class-0 terms taken so far."""
-    if cls == 0:
-        k[0] += 1
-        return exps[k[0] - 1]
-    return exps[last] if cls == 1 else tiny
 
 
 cdef double _pairwise_terms(const unsigned char* classes, Py_ssize_t n, const double* exps, Py_ssize_t last,
